@@ -1,0 +1,173 @@
+/**
+ * Section 3 of the tutorial: from constraints to the constraint matrix C, the basis matrix
+ * B = C⁻¹ and the blending functions b(u) = u · B. Every curve family of the library builds
+ * its segments with these three functions.
+ */
+import type { Constraint, Matrix } from "./types.js";
+import { firstDependentRow, multiply, solve } from "./matrix.js";
+import { describe, finite } from "./validate.js";
+
+/** Thrown when a set of constraints does not fix the polynomial (C is singular). */
+export class SingularConstraintsError extends Error {
+  /** Index of the first constraint that depends on earlier ones. */
+  readonly dependent: number;
+  /** The earlier constraints it is a combination of. */
+  readonly on: readonly number[];
+  /** `row[dependent] = Σ coefficients[k] · row[on[k]]` of C. */
+  readonly coefficients: readonly number[];
+
+  constructor(constraints: readonly Constraint[], dependent: number, on: number[], coefficients: number[]) {
+    const name = (i: number) => `${i} (${constraintLabel(constraints[i]!)})`;
+    const rhs =
+      on.length === 0
+        ? "it is zero for every polynomial of this degree"
+        : `it follows from constraint${on.length > 1 ? "s" : ""} ${on.map(name).join(", ")}` +
+          `: row ${dependent} = ${on.map((j, k) => `${formatCoefficient(coefficients[k]!)}·row ${j}`).join(" + ")}`;
+    super(`Singular constraints: constraint ${name(dependent)} does not add information; ${rhs}.`);
+    this.name = "SingularConstraintsError";
+    this.dependent = dependent;
+    this.on = on;
+    this.coefficients = coefficients;
+  }
+}
+
+function formatCoefficient(c: number): string {
+  return Number(c.toPrecision(6)).toString();
+}
+
+/** "f(0.5)", "f′(0)", "f″(1)", "f⁽³⁾(0)": how the UI and the messages name a constraint. */
+export function constraintLabel(c: Constraint): string {
+  const d = c.derivative ?? 0;
+  const primes = d === 0 ? "" : d === 1 ? "′" : d === 2 ? "″" : d === 3 ? "‴" : `⁽${d}⁾`;
+  return `f${primes}(${Number(c.u.toPrecision(6))})`;
+}
+
+/** k!/(k−d)!: the factor that the d-th derivative of u^k carries. */
+function fallingFactorial(k: number, d: number): number {
+  let f = 1;
+  for (let j = 0; j < d; j++) f *= k - j;
+  return f;
+}
+
+function checkConstraints(constraints: readonly Constraint[]): void {
+  if (!Array.isArray(constraints) || constraints.length === 0) {
+    throw new TypeError(`constraints must be a non-empty array, got ${describe(constraints)}`);
+  }
+  const n = constraints.length - 1;
+  constraints.forEach((c, i) => {
+    if (typeof c !== "object" || c === null) throw new TypeError(`constraints[${i}] must be an object { u, derivative? }`);
+    finite(c.u, `constraints[${i}].u`);
+    const d = c.derivative ?? 0;
+    if (!Number.isInteger(d) || d < 0) {
+      throw new RangeError(`constraints[${i}].derivative must be a non-negative integer, got ${describe(d)}`);
+    }
+    if (d > n) {
+      throw new RangeError(
+        `constraints[${i}] asks for derivative ${d}, but ${constraints.length} constraints make a polynomial of degree ${n}, whose derivatives above ${n} vanish`,
+      );
+    }
+  });
+}
+
+/**
+ * The constraint matrix C of Section 3.1.1: `(n+1) × (n+1)` for n + 1 constraints, row i
+ * expressing constraint i on the power coefficients a_0 … a_n. For "f^(d)(u) = p_i" the row is
+ * `[d-th derivative of u^k]_k`, e.g. f′(u₀) gives `[0, 1, 2u₀, 3u₀², …]`.
+ */
+export function constraintMatrix(constraints: readonly Constraint[]): number[][] {
+  checkConstraints(constraints);
+  const size = constraints.length;
+  return constraints.map(({ u, derivative = 0 }) => {
+    const row = new Array<number>(size).fill(0);
+    for (let k = derivative; k < size; k++) {
+      row[k] = fallingFactorial(k, derivative) * (k === derivative ? 1 : u ** (k - derivative));
+    }
+    return row;
+  });
+}
+
+/**
+ * The basis matrix `B = C⁻¹ · mix`. `mix[i][j]` says how much control p_j contributes to the
+ * value of constraint i; the identity (each constraint is one control) when omitted. The
+ * cardinal segment's `f′(0) = s(p2 − p0)` is the mix row `[−s, 0, s, 0]`.
+ *
+ * Throws `SingularConstraintsError` when the constraints do not fix the polynomial, naming
+ * the first constraint that depends on the others.
+ */
+export function basisMatrix(constraints: readonly Constraint[], mix?: Matrix): number[][] {
+  const c = constraintMatrix(constraints);
+  const size = c.length;
+  let rhs: Matrix;
+  if (mix === undefined) {
+    rhs = c.map((_, i) => c.map((__, j) => (i === j ? 1 : 0)));
+  } else {
+    if (!Array.isArray(mix) || mix.length !== size) {
+      throw new RangeError(`mix must have one row per constraint (${size}), got ${describe(mix)}`);
+    }
+    const cols = mix[0]?.length ?? 0;
+    mix.forEach((row, i) => {
+      if (!Array.isArray(row) || row.length !== cols || cols === 0) {
+        throw new RangeError(`mix[${i}] must have ${cols || "at least 1"} entries like mix[0]`);
+      }
+      row.forEach((x, j) => finite(x, `mix[${i}][${j}]`));
+    });
+    rhs = mix;
+  }
+  const b = solve(c, rhs);
+  if (b === null) {
+    const dep = firstDependentRow(c);
+    // solve() and the dependency search use the same threshold, so dep is found; the
+    // fallback keeps the error informative even if they were to disagree at the margin.
+    throw new SingularConstraintsError(constraints, dep?.dependent ?? size - 1, dep?.on ?? [], dep?.coefficients ?? []);
+  }
+  return b.map((row) => row.map(cleanZero));
+}
+
+/** Turns −0 and values within rounding of 0 relative to 1 into 0, and leaves others alone. */
+function cleanZero(x: number): number {
+  return Math.abs(x) < 1e-14 ? 0 : x;
+}
+
+/**
+ * The blending functions `b(u) = [1 u … uⁿ] · B` (Section 3.4), or their derivative of the
+ * given order with respect to u: `f^(d)(u) = Σ_i b_i^(d)(u) p_i`.
+ */
+export function blending(basis: Matrix, u: number, derivative = 0): number[] {
+  const rows = basis.length;
+  const cols = rows === 0 ? 0 : basis[0]!.length;
+  const out = new Array<number>(cols).fill(0);
+  for (let r = derivative; r < rows; r++) {
+    const w = fallingFactorial(r, derivative) * (r === derivative ? 1 : u ** (r - derivative));
+    const br = basis[r]!;
+    for (let i = 0; i < cols; i++) out[i]! += w * br[i]!;
+  }
+  return out;
+}
+
+/**
+ * The same matrix for the descending power vector `[uⁿ … u 1]` that §6.3.1 of the tutorial
+ * uses for its B-spline matrix: the rows in reverse order.
+ */
+export function reverseRows(basis: Matrix): number[][] {
+  return basis.map((row) => row.slice()).reverse();
+}
+
+/** `basisMatrix(constraints)` multiplied into an existing mix: B · M (used by the families). */
+export function composeBasis(basis: Matrix, mix: Matrix): number[][] {
+  return multiply(basis, mix).map((row) => row.map(cleanZero));
+}
+
+/** The constraint sets of the tutorial's cubic forms, in its order of controls. */
+export const CONSTRAINTS = Object.freeze({
+  /** §3.3: f(0), f′(0), f(1), f′(1). */
+  hermite: Object.freeze([{ u: 0 }, { u: 0, derivative: 1 }, { u: 1 }, { u: 1, derivative: 1 }] as Constraint[]),
+  /** §5.1: f(0), f′(0), f″(0), f(1). */
+  natural: Object.freeze([{ u: 0 }, { u: 0, derivative: 1 }, { u: 0, derivative: 2 }, { u: 1 }] as Constraint[]),
+  /** §3.1: f(0), f(1). */
+  line: Object.freeze([{ u: 0 }, { u: 1 }] as Constraint[]),
+});
+
+/** f, f′, …, f^(n) at u = 0: the Taylor constraints, whose C is diag(k!) and exactly invertible. */
+export function taylorConstraints(degree: number, u = 0): Constraint[] {
+  return Array.from({ length: degree + 1 }, (_, k) => ({ u, derivative: k }));
+}

@@ -1,0 +1,169 @@
+/**
+ * Bézier curves of any degree (tutorial §6.1): the basis matrix derived from constraints on
+ * the end derivatives, de Casteljau's construction (§6.1.1), subdivision and degree
+ * elevation.
+ */
+import type { Constraint, Point } from "../types.js";
+import { basisMatrix, taylorConstraints } from "../constraints.js";
+import { PolyCurve, type PieceSpec } from "../polynomial.js";
+import { finite, integer, points as checkPoints } from "../validate.js";
+
+/** C(n, k). Exact for every n used here (n ≤ 60). */
+export function binomial(n: number, k: number): number {
+  if (k < 0 || k > n) return 0;
+  const m = Math.min(k, n - k);
+  let r = 1;
+  for (let j = 1; j <= m; j++) r = (r * (n - m + j)) / j;
+  return Math.round(r);
+}
+
+/**
+ * Constraints that fix a Bézier segment of degree n: its derivatives at u = 0, where the
+ * k-th derivative is n!/(n−k)! times the k-th forward difference of the control points
+ * (the hodograph), f^(k)(0) = n!/(n−k)! Σ_j (−1)^(k−j) C(k, j) p_j. So f′(0) = n(p1 − p0):
+ * for the cubic 3(p1 − p0), not the ⅓(p1 − p0) that the tutorial's §6.4 EX1 prints (its own
+ * §6.1 text gives the factor as the degree). Taylor constraints at one point make C
+ * diagonal (k!), so the inversion is exact at any degree; the §6.4 EX1 form (f(0), f′(0),
+ * f(1), f′(1)) gives the same matrix for the cubic and is checked against it in the tests.
+ */
+export function bezierConstraints(degree: number): { constraints: Constraint[]; mix: number[][] } {
+  integer(degree, "degree", 1);
+  const n = degree;
+  const constraints = taylorConstraints(n);
+  const mix: number[][] = [];
+  let fall = 1; // n!/(n−k)!
+  for (let k = 0; k <= n; k++) {
+    const row = new Array<number>(n + 1).fill(0);
+    for (let j = 0; j <= k; j++) row[j] = fall * (-1) ** (k - j) * binomial(k, j);
+    mix.push(row);
+    fall *= n - k;
+  }
+  return { constraints, mix };
+}
+
+const bezierBases = new Map<number, number[][]>();
+
+/**
+ * The Bernstein basis matrix of degree n in the power basis,
+ * `B[r][i] = (−1)^(r−i) C(n, r) C(r, i)`, derived by the constraint engine from
+ * `bezierConstraints(n)`. Every entry is an integer; above degree 17 the factorials in the
+ * constraints exceed 2⁵³, so the derived entries are rounded to the integers they approximate
+ * (to ~1e-16 relative), and a larger disagreement is an error.
+ */
+export function bezierBasis(degree: number): number[][] {
+  let b = bezierBases.get(degree);
+  if (!b) {
+    const { constraints, mix } = bezierConstraints(degree);
+    b = basisMatrix(constraints, mix).map((row) =>
+      row.map((x) => {
+        const r = Math.round(x);
+        if (Math.abs(r - x) > 1e-9 * Math.max(1, Math.abs(x))) throw new Error(`Bézier basis of degree ${degree}: entry ${x} is not an integer`);
+        return r;
+      }),
+    );
+    bezierBases.set(degree, b);
+  }
+  return b.map((r) => r.slice());
+}
+
+/** Bernstein polynomial b_{i,n}(u) = C(n, i) uⁱ (1 − u)ⁿ⁻ⁱ (§6.1). */
+export function bernstein(n: number, i: number, u: number): number {
+  return binomial(n, i) * u ** i * (1 - u) ** (n - i);
+}
+
+function bezierPieces(pts: number[][], degree: number, segments: number): PieceSpec[] {
+  const basis = bezierBasis(degree);
+  const pieces: PieceSpec[] = [];
+  for (let k = 0; k < segments; k++) {
+    const window = Array.from({ length: degree + 1 }, (_, j) => k * degree + j);
+    const controls = window.map((i) => pts[i]!);
+    pieces.push({ t0: k, t1: k + 1, basis, controls, window, bezier: controls });
+  }
+  return pieces;
+}
+
+/** One Bézier segment of degree `points.length − 1` on t ∈ [0, 1]. */
+export function bezier(points: readonly Point[]): PolyCurve {
+  const pts = checkPoints(points, "points", 2, "a Bézier curve");
+  const degree = pts.length - 1;
+  return new PolyCurve({
+    pieces: bezierPieces(pts, degree, 1),
+    degree,
+    dimension: pts[0]!.length,
+    controlCount: pts.length,
+  });
+}
+
+/**
+ * A piecewise Bézier curve: segment k uses points[k·degree … (k+1)·degree] and spans
+ * t ∈ [k, k+1]; neighbours share their end point (the shared-point scheme of §4.2). Needs
+ * `degree·m + 1` points for m segments.
+ */
+export function bezierSpline(points: readonly Point[], degree = 3): PolyCurve {
+  integer(degree, "degree", 1);
+  const pts = checkPoints(points, "points", degree + 1, `a piecewise Bézier curve of degree ${degree}`);
+  if ((pts.length - 1) % degree !== 0) {
+    throw new RangeError(
+      `a piecewise Bézier curve of degree ${degree} needs ${degree}·m + 1 points (${degree + 1}, ${2 * degree + 1}, …), got ${pts.length}`,
+    );
+  }
+  return new PolyCurve({
+    pieces: bezierPieces(pts, degree, (pts.length - 1) / degree),
+    degree,
+    dimension: pts[0]!.length,
+    controlCount: pts.length,
+  });
+}
+
+/**
+ * De Casteljau's construction (§6.1.1, Figure 7): `levels[0]` are the control points, each
+ * next level lerps neighbours by u, and the last level is the single point f(u).
+ */
+export function deCasteljau(points: readonly Point[], u: number): number[][][] {
+  const pts = checkPoints(points, "points", 1, "de Casteljau's construction");
+  finite(u, "u");
+  const levels: number[][][] = [pts];
+  let cur = pts;
+  while (cur.length > 1) {
+    const next: number[][] = [];
+    for (let i = 0; i + 1 < cur.length; i++) {
+      const a = cur[i]!, b = cur[i + 1]!;
+      next.push(a.map((x, c) => x + u * (b[c]! - x)));
+    }
+    levels.push(next);
+    cur = next;
+  }
+  return levels;
+}
+
+/**
+ * Splits a Bézier segment at u into two of the same degree: `left` covers [0, u], `right`
+ * [u, 1]. The outer edges of de Casteljau's triangle are their control points.
+ */
+export function splitBezier(points: readonly Point[], u = 0.5): { left: number[][]; right: number[][] } {
+  const levels = deCasteljau(points, u);
+  return {
+    left: levels.map((l) => l[0]!.slice()),
+    right: levels.map((l) => l[l.length - 1]!.slice()).reverse(),
+  };
+}
+
+/**
+ * Raises the degree of a Bézier segment by `times` without changing the curve:
+ * q_i = (i/(n+1)) p_{i−1} + (1 − i/(n+1)) p_i.
+ */
+export function elevateBezier(points: readonly Point[], times = 1): number[][] {
+  let pts = checkPoints(points, "points", 1, "degree elevation");
+  integer(times, "times", 0);
+  for (let k = 0; k < times; k++) {
+    const n = pts.length - 1;
+    const q: number[][] = [pts[0]!.slice()];
+    for (let i = 1; i <= n; i++) {
+      const a = i / (n + 1);
+      q.push(pts[i]!.map((x, c) => a * pts[i - 1]![c]! + (1 - a) * x));
+    }
+    q.push(pts[n]!.slice());
+    pts = q;
+  }
+  return pts;
+}

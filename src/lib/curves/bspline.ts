@@ -1,0 +1,329 @@
+/**
+ * B-splines of any order on any knot vector (tutorial §6.2–6.3): Cox–de Boor basis
+ * functions, the curve as one power-basis segment per non-empty knot span, de Boor's
+ * construction, and knot insertion.
+ *
+ * Order d = degree + 1 (the tutorial's convention). With n control points the knot vector
+ * has n + d entries and the curve's domain is [u_{d−1}, u_n], where d basis functions are
+ * active and sum to one (§6.3's "useful range").
+ */
+import type { Point } from "../types.js";
+import { basisMatrix, taylorConstraints } from "../constraints.js";
+import { BERNSTEIN_ABOVE, PolyCurve, type PieceSpec } from "../polynomial.js";
+import { describe, finite, integer, points as checkPoints } from "../validate.js";
+
+/** Checks a knot vector: finite, non-decreasing, of the given length. */
+export function checkKnots(knots: unknown, length: number, what = "knots"): number[] {
+  if (!Array.isArray(knots)) throw new TypeError(`${what} must be an array of numbers, got ${describe(knots)}`);
+  const k = knots.map((x, i) => finite(x, `${what}[${i}]`));
+  if (k.length !== length) {
+    throw new RangeError(`${what} must have ${length} entries (points + order), got ${k.length}`);
+  }
+  for (let i = 1; i < k.length; i++) {
+    if (k[i]! < k[i - 1]!) {
+      throw new RangeError(`${what} must be non-decreasing, but ${what}[${i}] = ${k[i]} is less than ${what}[${i - 1}] = ${k[i - 1]}`);
+    }
+  }
+  return k;
+}
+
+/**
+ * The knot span used at t: the largest j with u_j ≤ t < u_{j+1} among j ∈ [lo, hi], and at
+ * or beyond the last non-empty span's end, that span (the left limit at the right end).
+ */
+function findSpan(knots: readonly number[], t: number, lo: number, hi: number): number {
+  let last = hi;
+  while (last > lo && !(knots[last]! < knots[last + 1]!)) last--;
+  if (t >= knots[last + 1]!) return last;
+  let a = lo, z = last + 1; // knots[a] <= t < knots[z]
+  if (t < knots[a]!) return a;
+  while (z - a > 1) {
+    const m = (a + z) >> 1;
+    if (knots[m]! <= t) a = m;
+    else z = m;
+  }
+  return a;
+}
+
+/**
+ * All non-zero basis functions N_{j−p..j} of degree p on span j and their derivatives up
+ * to `nd` at t (The NURBS Book, algorithm A2.3). `ders[k][r]` = k-th derivative of
+ * N_{j−p+r}. Empty spans inside the triangle give 0/0, taken as 0.
+ */
+export function basisDerivatives(knots: readonly number[], j: number, p: number, t: number, nd: number): number[][] {
+  const ndu: number[][] = Array.from({ length: p + 1 }, () => new Array<number>(p + 1).fill(0));
+  const left = new Array<number>(p + 1).fill(0);
+  const right = new Array<number>(p + 1).fill(0);
+  ndu[0]![0] = 1;
+  // 1. Cox–de Boor triangle; ndu[r][k] (r < k) holds knot differences, ndu[k][r] the values.
+  for (let k = 1; k <= p; k++) {
+    left[k] = t - knots[j + 1 - k]!;
+    right[k] = knots[j + k]! - t;
+    let saved = 0;
+    for (let r = 0; r < k; r++) {
+      ndu[k]![r] = right[r + 1]! + left[k - r]!;
+      const den = ndu[k]![r]!;
+      const tmp = den === 0 ? 0 : ndu[r]![k - 1]! / den;
+      ndu[r]![k] = saved + right[r + 1]! * tmp;
+      saved = left[k - r]! * tmp;
+    }
+    ndu[k]![k] = saved;
+  }
+  const ders: number[][] = Array.from({ length: nd + 1 }, () => new Array<number>(p + 1).fill(0));
+  for (let r = 0; r <= p; r++) ders[0]![r] = ndu[r]![p]!;
+  // 2. Derivatives by the differentiated recurrence, two alternating rows of coefficients.
+  const a: number[][] = [new Array<number>(p + 1).fill(0), new Array<number>(p + 1).fill(0)];
+  for (let r = 0; r <= p; r++) {
+    let s1 = 0, s2 = 1;
+    a[0]![0] = 1;
+    for (let k = 1; k <= nd; k++) {
+      let d = 0;
+      const rk = r - k, pk = p - k;
+      if (r >= k) {
+        const den = ndu[pk + 1]![rk]!;
+        a[s2]![0] = den === 0 ? 0 : a[s1]![0]! / den;
+        d = a[s2]![0]! * ndu[rk]![pk]!;
+      }
+      const j1 = rk >= -1 ? 1 : -rk;
+      const j2 = r - 1 <= pk ? k - 1 : p - r;
+      for (let q = j1; q <= j2; q++) {
+        const den = ndu[pk + 1]![rk + q]!;
+        a[s2]![q] = den === 0 ? 0 : (a[s1]![q]! - a[s1]![q - 1]!) / den;
+        d += a[s2]![q]! * ndu[rk + q]![pk]!;
+      }
+      if (r <= pk) {
+        const den = ndu[pk + 1]![r]!;
+        a[s2]![k] = den === 0 ? 0 : -a[s1]![k - 1]! / den;
+        d += a[s2]![k]! * ndu[r]![pk]!;
+      }
+      ders[k]![r] = d;
+      [s1, s2] = [s2, s1];
+    }
+  }
+  let f = p;
+  for (let k = 1; k <= nd; k++) {
+    for (let r = 0; r <= p; r++) ders[k]![r]! *= f;
+    f *= p - k;
+  }
+  return ders;
+}
+
+/**
+ * The power-basis matrix of knot span j for local u = (t − u_j)/(u_{j+1} − u_j), derived by
+ * the constraint engine from the Taylor constraints f^(k)(0), k = 0 … p: the mix row k holds
+ * h^k times the k-th derivative of each active basis function at u_j (from the right), so
+ * B = C⁻¹ · mix with C = diag(k!).
+ */
+export function spanBasis(knots: readonly number[], order: number, j: number): number[][] {
+  const p = order - 1;
+  const h = knots[j + 1]! - knots[j]!;
+  const ders = basisDerivatives(knots, j, p, knots[j]!, p);
+  const mix = ders.map((row, k) => row.map((x) => x * h ** k));
+  return basisMatrix(taylorConstraints(p), mix);
+}
+
+export interface BSplineOptions {
+  /** d = degree + 1, at least 1 and at most the number of points. */
+  readonly order: number;
+  /** points.length + order non-decreasing values. */
+  readonly knots: readonly number[];
+}
+
+/** A B-spline curve f(t) = Σ_k p_k B_{k,d}(t) on [u_{d−1}, u_n]. */
+export function bspline(points: readonly Point[], options: BSplineOptions): PolyCurve {
+  if (typeof options !== "object" || options === null) throw new TypeError("bspline needs options { order, knots }");
+  const d = integer(options.order, "order", 1);
+  const pts = checkPoints(points, "points", d, `a B-spline of order ${d}`);
+  const n = pts.length;
+  const knots = checkKnots(options.knots, n + d);
+  if (!(knots[d - 1]! < knots[n]!)) {
+    throw new RangeError(
+      `the knot vector leaves no parameter range: the domain [knots[${d - 1}], knots[${n}]] = [${knots[d - 1]}, ${knots[n]}] is empty`,
+    );
+  }
+  return new PolyCurve({ pieces: spanPieces(pts, d, knots, n), degree: d - 1, dimension: pts[0]!.length, controlCount: n });
+}
+
+/**
+ * One piece per non-empty span of the domain. `inputs` is the number of distinct inputs:
+ * for a closed curve the wrapped control points are inputs (i mod inputs) again.
+ */
+function spanPieces(pts: readonly (readonly number[])[], d: number, knots: readonly number[], inputs: number): PieceSpec[] {
+  const n = pts.length;
+  const pieces: PieceSpec[] = [];
+  // Uniform stretches share one basis matrix: key it by the knot spacings it depends on.
+  const cache = new Map<string, number[][]>();
+  for (let j = d - 1; j < n; j++) {
+    const h = knots[j + 1]! - knots[j]!;
+    if (!(h > 0)) continue; // zero-length span: not a segment
+    let key = "";
+    for (let k = j - d + 2; k <= j + d - 1; k++) key += ((knots[k]! - knots[j]!) / h).toPrecision(15) + ",";
+    let basis = cache.get(key);
+    if (!basis) {
+      basis = spanBasis(knots, d, j);
+      cache.set(key, basis);
+    }
+    const window = Array.from({ length: d }, (_, r) => j - d + 1 + r);
+    const controls = window.map((i) => pts[i]!);
+    const piece: PieceSpec = { t0: knots[j]!, t1: knots[j + 1]!, basis, controls, window: window.map((i) => i % inputs) };
+    // High degrees are evaluated in Bernstein form (see BERNSTEIN_ABOVE): the span's Bézier
+    // points are the blossom values f(u_j, …, u_j, u_{j+1}, …, u_{j+1}).
+    if (d - 1 > BERNSTEIN_ABOVE) {
+      const p = d - 1;
+      const bez = Array.from({ length: d }, (_, i) => blossom(controls, knots, d, j, [...new Array<number>(p - i).fill(knots[j]!), ...new Array<number>(i).fill(knots[j + 1]!)]));
+      pieces.push({ ...piece, bezier: bez });
+    } else {
+      pieces.push(piece);
+    }
+  }
+  return pieces;
+}
+
+/**
+ * The blossom (polar form) of span j's polynomial at the arguments `args` (order − 1 of
+ * them): de Boor's algorithm with a different parameter at each level. With every argument
+ * equal to t it is f(t).
+ */
+function blossom(window: readonly (readonly number[])[], knots: readonly number[], d: number, j: number, args: readonly number[]): number[] {
+  let cur = window.map((q) => q.slice());
+  for (let r = 1; r < d; r++) {
+    const t = args[r - 1]!;
+    const next: number[][] = [];
+    for (let q = r; q < d; q++) {
+      const i = j - d + 1 + q;
+      const den = knots[i + d - r]! - knots[i]!;
+      const a = den === 0 ? 0 : (t - knots[i]!) / den;
+      next.push(cur[q - r]!.map((x, c) => (1 - a) * x + a * cur[q - r + 1]![c]!));
+    }
+    cur = next;
+  }
+  return cur[0]!;
+}
+
+/**
+ * The closed uniform B-spline of §6.3 (way 3): the first d − 1 points are used again after
+ * the last, on uniform knots 0, 1, 2, …, so the curve is one C(d−2) loop over t ∈ [d−1, n+d−1].
+ */
+export function closedBspline(points: readonly Point[], options: { readonly order: number }): PolyCurve {
+  if (typeof options !== "object" || options === null) throw new TypeError("closedBspline needs options { order }");
+  const d = integer(options.order, "order", 1);
+  const pts = checkPoints(points, "points", Math.max(d, 2), `a closed B-spline of order ${d}`);
+  const n = pts.length;
+  const wrapped = [...pts, ...pts.slice(0, d - 1)];
+  const knots = Array.from({ length: wrapped.length + d }, (_, i) => i);
+  return new PolyCurve({ pieces: spanPieces(wrapped, d, knots, n), degree: d - 1, dimension: pts[0]!.length, controlCount: n });
+}
+
+/**
+ * Cox–de Boor B_{i,order}(t) over the whole knot range (§6.2): right-continuous at knots,
+ * the left limit at the very last knot, 0 outside [u_0, u_{m−1}]. Spans of zero length
+ * contribute nothing (0/0 := 0).
+ */
+export function bsplineBasis(knots: readonly number[], order: number, i: number, t: number): number {
+  const d = integer(order, "order", 1);
+  if (!Array.isArray(knots)) throw new TypeError(`knots must be an array of numbers, got ${describe(knots)}`);
+  const m = knots.length;
+  const k = checkKnots(knots, m);
+  if (m < d + 1) throw new RangeError(`an order-${d} basis function needs at least ${d + 1} knots, got ${m}`);
+  integer(i, "i", 0);
+  if (i > m - d - 1) throw new RangeError(`i must be at most ${m - d - 1} (knots.length − order − 1), got ${i}`);
+  finite(t, "t");
+  if (t < k[0]! || t > k[m - 1]! || !(k[0]! < k[m - 1]!)) return 0;
+  // The span of order-1 functions that holds t: half-open, except at the last knot, where
+  // the last non-empty span takes it (its left limit).
+  const span = findSpan(k, t, 0, m - 2);
+  // B_{span,1} = 1; raise the order with the recurrence, only over the functions that can
+  // be non-zero: N[r] = B_{span−q+r, q+1}.
+  const N = new Array<number>(d).fill(0);
+  N[0] = 1;
+  for (let q = 1; q < d; q++) {
+    let saved = 0;
+    for (let r = 0; r < q; r++) {
+      const lo = span - q + 1 + r; // B_{lo, q} needs knots lo … lo+q
+      const a = lo >= 0 && lo + q < m ? k[lo + q]! - k[lo]! : 0;
+      const tmp = N[r]!;
+      // B_{lo−1,q+1} gets (u_{lo+q} − t)/(u_{lo+q} − u_{lo}) · B_{lo,q}; B_{lo,q+1} gets (t − u_{lo})/(…) · B_{lo,q}.
+      if (a === 0 || tmp === 0) {
+        N[r] = saved;
+        saved = 0;
+        continue;
+      }
+      N[r] = saved + ((k[lo + q]! - t) / a) * tmp;
+      saved = ((t - k[lo]!) / a) * tmp;
+    }
+    N[q] = saved;
+  }
+  const r = i - (span - d + 1);
+  return r >= 0 && r < d ? N[r]! : 0;
+}
+
+/**
+ * De Boor's construction for the curve at t, the B-spline analogue of de Casteljau's:
+ * `levels[0]` are the d control points active at t, each next level blends neighbours, and
+ * the last level is [f(t)]. `span` is the knot span used.
+ */
+export function deBoor(points: readonly Point[], options: BSplineOptions, t: number): { span: number; levels: number[][][] } {
+  const curve = bspline(points, options); // validates, and gives the domain check
+  curve.locate(t);
+  const d = options.order;
+  const pts = points.map((p) => p.slice());
+  const k = options.knots;
+  const n = pts.length;
+  const span = findSpan(k, t, d - 1, n - 1);
+  let cur = Array.from({ length: d }, (_, r) => pts[span - d + 1 + r]!);
+  const levels: number[][][] = [cur];
+  for (let r = 1; r < d; r++) {
+    const next: number[][] = [];
+    for (let q = r; q < d; q++) {
+      const i = span - d + 1 + q;
+      const den = k[i + d - r]! - k[i]!;
+      const a = den === 0 ? 0 : (t - k[i]!) / den;
+      const P = cur[q - r]!, Q = cur[q - r + 1]!;
+      next.push(P.map((x, c) => (1 - a) * x + a * Q[c]!));
+    }
+    levels.push(next);
+    cur = next;
+  }
+  return { span, levels };
+}
+
+/**
+ * Boehm's knot insertion: the same curve with the knot t added `times` times, one more
+ * control point each time. t must lie in the domain, and no knot may end up with
+ * multiplicity above the order.
+ */
+export function insertKnot(
+  points: readonly Point[],
+  options: BSplineOptions,
+  t: number,
+  times = 1,
+): { points: number[][]; knots: number[] } {
+  const curve = bspline(points, options);
+  curve.locate(t);
+  integer(times, "times", 0);
+  const d = options.order;
+  const p = d - 1;
+  let pts = points.map((q) => q.slice());
+  let k = options.knots.slice();
+  const mult = k.filter((x) => x === t).length;
+  if (mult + times > d) {
+    throw new RangeError(`knot ${t} already has multiplicity ${mult}; inserting it ${times} more time(s) would exceed the order ${d}`);
+  }
+  for (let step = 0; step < times; step++) {
+    const n = pts.length;
+    const j = findSpan(k, t, d - 1, n - 1);
+    const q: number[][] = [];
+    for (let i = 0; i <= n; i++) {
+      if (i <= j - p) q.push(pts[i]!);
+      else if (i > j) q.push(pts[i - 1]!);
+      else {
+        const den = k[i + p]! - k[i]!;
+        const a = den === 0 ? 0 : (t - k[i]!) / den;
+        q.push(pts[i]!.map((x, c) => a * x + (1 - a) * pts[i - 1]![c]!));
+      }
+    }
+    pts = q;
+    k = [...k.slice(0, j + 1), t, ...k.slice(j + 1)];
+  }
+  return { points: pts, knots: k };
+}

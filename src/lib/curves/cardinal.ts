@@ -1,0 +1,35 @@
+/**
+ * Cardinal splines (tutorial §5.3): interpolating, C1, with local control; the tangent at
+ * vertex i is s(p_{i+1} − p_{i−1}) with s = (1 − tension)/2. Tension 0 is Catmull-Rom,
+ * tension 1 gives zero tangents.
+ */
+import type { Point } from "../types.js";
+import { finite } from "../validate.js";
+import type { PolyCurve } from "../polynomial.js";
+import { add, tangentSpline, type Combo, type Grid, type TangentEnds } from "./tangent-spline.js";
+
+export interface CardinalOptions {
+  /** t in the tutorial; 0 (Catmull-Rom) by default. */
+  readonly tension?: number;
+  /** 'natural' by default; 'none' is the tutorial's construction. */
+  readonly ends?: TangentEnds;
+}
+
+/** The tangent s(p_{i+1} − p_{i−1}) on the uniform grid, where v_{i−1} + v_i = p_{i+1} − p_{i−1}. */
+function cardinalTangent(s: number) {
+  return (i: number, g: Grid): Combo => add(add(new Map(), g.chord(i - 1), s), g.chord(i), s);
+}
+
+/** A cardinal spline through `points` with the given tension; vertex i at t = i. */
+export function cardinal(points: readonly Point[], options: CardinalOptions = {}): PolyCurve {
+  const tension = finite(options.tension ?? 0, "tension");
+  const s = (1 - tension) / 2;
+  const tangent = cardinalTangent(s);
+  return tangentSpline({
+    family: "a cardinal spline",
+    points,
+    ends: options.ends,
+    alpha: 0,
+    rule: { outgoing: tangent, incoming: tangent },
+  });
+}

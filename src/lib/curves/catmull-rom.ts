@@ -1,0 +1,42 @@
+/**
+ * Catmull-Rom splines with the knot exponent α (Yuksel, Schaefer & Keyser 2011):
+ * t_{i+1} = t_i + |p_{i+1} − p_i|^α, α = 0 uniform (the tutorial's cardinal spline with
+ * tension 0), 0.5 centripetal (no cusps or self-intersections within a segment), 1 chordal.
+ */
+import type { Point } from "../types.js";
+import { finite } from "../validate.js";
+import type { PolyCurve } from "../polynomial.js";
+import { add, tangentSpline, type Combo, type Grid, type TangentEnds } from "./tangent-spline.js";
+
+export interface CatmullRomOptions {
+  /** Knot exponent; 0 by default. */
+  readonly alpha?: number;
+  readonly ends?: TangentEnds;
+}
+
+/**
+ * The tangent at vertex i on an uneven grid:
+ * ((t_{i+1} − t_i) v_{i−1} + (t_i − t_{i−1}) v_i) / (t_{i+1} − t_{i−1}), which is
+ * (p_{i+1} − p_{i−1})/2 when t_i = i. A coincident neighbour (an empty span) makes it 0.
+ */
+function catmullRomTangent(i: number, g: Grid): Combo {
+  const hm = g.span(i - 1), hp = g.span(i);
+  const c: Combo = new Map();
+  const sum = hm + hp;
+  add(c, g.chord(i - 1), sum > 0 ? hp / sum : 0);
+  add(c, g.chord(i), sum > 0 ? hm / sum : 0);
+  return c;
+}
+
+/** A Catmull-Rom spline through `points`; vertex i at t_i of the α-grid. */
+export function catmullRom(points: readonly Point[], options: CatmullRomOptions = {}): PolyCurve {
+  const alpha = finite(options.alpha ?? 0, "alpha");
+  if (alpha < 0) throw new RangeError(`alpha must be at least 0, got ${alpha}`);
+  return tangentSpline({
+    family: "a Catmull-Rom spline",
+    points,
+    ends: options.ends,
+    alpha,
+    rule: { outgoing: catmullRomTangent, incoming: catmullRomTangent },
+  });
+}

@@ -1,0 +1,73 @@
+/**
+ * Cubic Hermite splines (tutorial §3.3 and §5.2): each segment is fixed by the positions and
+ * first derivatives at its two ends, with the §3.3 basis matrix derived from the constraints
+ * f(0), f′(0), f(1), f′(1).
+ */
+import type { Point } from "../types.js";
+import { CONSTRAINTS, basisMatrix } from "../constraints.js";
+import { PolyCurve, type PieceSpec } from "../polynomial.js";
+import { increasing, points as checkPoints } from "../validate.js";
+
+let hermiteBasisCache: number[][] | null = null;
+
+/** The §3.3 Hermite basis matrix, derived once by the constraint engine. */
+export function hermiteBasis(): number[][] {
+  hermiteBasisCache ??= basisMatrix(CONSTRAINTS.hermite);
+  return hermiteBasisCache.map((r) => r.slice());
+}
+
+/** Shared, never-mutated copy for the families that build Hermite-form segments. */
+export function sharedHermiteBasis(): readonly (readonly number[])[] {
+  hermiteBasisCache ??= basisMatrix(CONSTRAINTS.hermite);
+  return hermiteBasisCache;
+}
+
+/**
+ * One Hermite-form segment from t0 to t1: controls [p_i, h·m_i, p_{i+1}, h·m_{i+1}], where
+ * m are d/dt tangents and h = t1 − t0 turns them into d/du. `window` (optional) names the
+ * inputs these controls are.
+ */
+export function hermitePiece(
+  t0: number,
+  t1: number,
+  p0: readonly number[],
+  m0: readonly number[],
+  p1: readonly number[],
+  m1: readonly number[],
+  window?: readonly number[],
+): PieceSpec {
+  const h = t1 - t0;
+  return {
+    t0,
+    t1,
+    basis: sharedHermiteBasis(),
+    controls: [p0.slice(), m0.map((x) => x * h), p1.slice(), m1.map((x) => x * h)],
+    ...(window ? { window, scale: [1, h, 1, h] } : {}),
+  };
+}
+
+export interface HermiteOptions {
+  /** The parameter of each point, strictly increasing; default 0, 1, 2, … */
+  readonly params?: readonly number[];
+}
+
+/**
+ * A C1 cubic Hermite spline through `points` with the given `tangents` (d/dt at each point).
+ * Point i sits at t = params[i]. Inputs for `weights`: the points, then the tangents.
+ */
+export function hermite(points: readonly Point[], tangents: readonly Point[], options: HermiteOptions = {}): PolyCurve {
+  const pts = checkPoints(points, "points", 2, "a Hermite spline");
+  const dim = pts[0]!.length;
+  const tan = checkPoints(tangents, "tangents", pts.length, "a Hermite spline (one tangent per point)");
+  if (tan.length !== pts.length) {
+    throw new RangeError(`a Hermite spline needs one tangent per point: ${pts.length} points, ${tan.length} tangents`);
+  }
+  if (tan[0]!.length !== dim) throw new TypeError(`tangents have ${tan[0]!.length} coordinates but points have ${dim}`);
+  const N = pts.length;
+  const t = options.params === undefined ? pts.map((_, i) => i) : increasing(options.params, "params", N);
+  const pieces: PieceSpec[] = [];
+  for (let i = 0; i + 1 < N; i++) {
+    pieces.push(hermitePiece(t[i]!, t[i + 1]!, pts[i]!, tan[i]!, pts[i + 1]!, tan[i + 1]!, [i, N + i, i + 1, N + i + 1]));
+  }
+  return new PolyCurve({ pieces, degree: 3, dimension: dim, controlCount: 2 * N });
+}

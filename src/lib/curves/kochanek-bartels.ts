@@ -1,0 +1,42 @@
+/**
+ * Kochanek–Bartels (TCB) splines (Kochanek & Bartels 1984; the tutorial's §5.4, "omitted in
+ * this version"): cardinal-like tangents shaped per vertex by tension T, continuity C and
+ * bias B. With Δ⁻ = p_i − p_{i−1} and Δ⁺ = p_{i+1} − p_i:
+ *   outgoing = (1−T)(1+C)(1+B)/2 Δ⁻ + (1−T)(1−C)(1−B)/2 Δ⁺
+ *   incoming = (1−T)(1−C)(1+B)/2 Δ⁻ + (1−T)(1+C)(1−B)/2 Δ⁺
+ * With C ≠ 0 the two differ, so the first derivative jumps at the vertices.
+ */
+import type { Point } from "../types.js";
+import { perVertex } from "../validate.js";
+import type { PolyCurve } from "../polynomial.js";
+import { add, tangentSpline, type Combo, type Grid, type TangentEnds } from "./tangent-spline.js";
+
+export interface KochanekBartelsOptions {
+  /** One number for every vertex or one per vertex; 0 by default. */
+  readonly tension?: number | readonly number[];
+  readonly continuity?: number | readonly number[];
+  readonly bias?: number | readonly number[];
+  readonly ends?: TangentEnds;
+}
+
+/** A TCB spline through `points`; vertex i at t = i. The ends of an open curve ignore their settings. */
+export function kochanekBartels(points: readonly Point[], options: KochanekBartelsOptions = {}): PolyCurve {
+  const n = Array.isArray(points) ? points.length : 0;
+  const T = perVertex(options.tension, "tension", n, 0);
+  const C = perVertex(options.continuity, "continuity", n, 0);
+  const B = perVertex(options.bias, "bias", n, 0);
+  const tangent = (incoming: boolean) => (i: number, g: Grid): Combo => {
+    const t = T[i]!, c = incoming ? -C[i]! : C[i]!, b = B[i]!;
+    const wm = ((1 - t) * (1 + c) * (1 + b)) / 2;
+    const wp = ((1 - t) * (1 - c) * (1 - b)) / 2;
+    // On the uniform grid the chords v_{i−1}, v_i are Δ⁻ and Δ⁺.
+    return add(add(new Map(), g.chord(i - 1), wm), g.chord(i), wp);
+  };
+  return tangentSpline({
+    family: "a Kochanek–Bartels spline",
+    points,
+    ends: options.ends,
+    alpha: 0,
+    rule: { outgoing: tangent(false), incoming: tangent(true) },
+  });
+}

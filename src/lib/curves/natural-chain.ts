@@ -1,0 +1,78 @@
+/**
+ * The tutorial's §5.1 "natural cubic": a chain of segments, each fixed by its start
+ * position, first and second derivative and its end position (basis matrix derived from
+ * f(0), f′(0), f″(0), f(1)). Only the first segment's derivatives are given; each later
+ * segment copies f, f′, f″ from the end of the one before (the dependency scheme of §4.2),
+ * so the curve is C2 but has no local control: moving a point changes every later segment.
+ * The propagation amplifies rounding by about 2 + √3 per segment.
+ */
+import type { Point } from "../types.js";
+import { CONSTRAINTS, basisMatrix } from "../constraints.js";
+import { PolyCurve, type PieceSpec } from "../polynomial.js";
+import { points as checkPoints, vector } from "../validate.js";
+
+let naturalBasisCache: number[][] | null = null;
+
+/** The §5.1 basis matrix, derived once by the constraint engine. */
+export function naturalBasis(): number[][] {
+  naturalBasisCache ??= basisMatrix(CONSTRAINTS.natural);
+  return naturalBasisCache.map((r) => r.slice());
+}
+
+export interface NaturalChainOptions {
+  /** f′(0), d/dt. */
+  readonly velocity: Point;
+  /** f″(0), d²/dt². */
+  readonly acceleration: Point;
+}
+
+/**
+ * The natural cubic chain through `points`: segment j on t ∈ [j, j+1] runs from points[j] to
+ * points[j+1]. Inputs for `weights`: the points, then velocity, then acceleration.
+ */
+export function naturalChain(points: readonly Point[], options: NaturalChainOptions): PolyCurve {
+  const pts = checkPoints(points, "points", 2, "a natural cubic chain");
+  const dim = pts[0]!.length;
+  if (typeof options !== "object" || options === null) {
+    throw new TypeError("naturalChain needs options { velocity, acceleration }");
+  }
+  const v = vector(options.velocity, "velocity", dim);
+  const a = vector(options.acceleration, "acceleration", dim);
+  return build([...pts, v, a], pts.length);
+}
+
+function build(inputs: readonly (readonly number[])[], N: number): PolyCurve {
+  naturalBasisCache ??= basisMatrix(CONSTRAINTS.natural);
+  const basis = naturalBasisCache;
+  const dim = inputs[0]!.length;
+  let p = inputs[0]!.slice();
+  let d1 = inputs[N]!.slice();
+  let d2 = inputs[N + 1]!.slice();
+  const pieces: PieceSpec[] = [];
+  for (let j = 0; j + 1 < N; j++) {
+    const end = inputs[j + 1]!;
+    pieces.push({ t0: j, t1: j + 1, basis, controls: [p, d1, d2, end.slice()] });
+    // Dependency step: f′ and f″ at u = 1 of this segment start the next one. The power
+    // coefficients a = B · controls give f^(k)(1) = Σ_r r!/(r−k)! a_r.
+    const controls = [p, d1, d2, end];
+    const next1 = new Array<number>(dim).fill(0), next2 = new Array<number>(dim).fill(0);
+    for (let r = 0; r < 4; r++) {
+      for (let c = 0; c < dim; c++) {
+        let ar = 0;
+        for (let i = 0; i < 4; i++) ar += basis[r]![i]! * controls[i]![c]!;
+        next1[c]! += r * ar;
+        next2[c]! += r * (r - 1) * ar;
+      }
+    }
+    p = end.slice();
+    d1 = next1;
+    d2 = next2;
+  }
+  return new PolyCurve({
+    pieces,
+    degree: 3,
+    dimension: dim,
+    controlCount: N + 2,
+    linear: (units) => build(units, N),
+  });
+}

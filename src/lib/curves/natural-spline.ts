@@ -1,0 +1,180 @@
+/**
+ * The global natural cubic spline (tutorial §5, "natural cubics that interpolate and are
+ * C(2), but do not have local control"): the C2 piecewise cubic through every point. It is
+ * solved for the tangents m_i at the points (one tridiagonal system), and each segment is
+ * then a Hermite segment (§3.3), so it shares the Hermite basis matrix.
+ */
+import type { Point } from "../types.js";
+import { PolyCurve, type PieceSpec } from "../polynomial.js";
+import { solveCyclic, solveTridiagonal } from "../tridiagonal.js";
+import { describe, increasing, points as checkPoints, vector } from "../validate.js";
+import { hermitePiece } from "./hermite.js";
+
+/** An end condition given by value: the first or second derivative (d/dt) at that end. */
+export interface EndDerivative {
+  readonly derivative: 1 | 2;
+  readonly value: Point;
+}
+
+export type NaturalEnds = "natural" | "not-a-knot" | "closed" | { readonly start: EndDerivative; readonly end: EndDerivative };
+
+export interface NaturalSplineOptions {
+  /**
+   * 'natural' (f″ = 0 at both ends, the default), 'not-a-knot' (f‴ continuous at the second
+   * and the second-to-last point), 'closed' (periodic, back to points[0]), or given end
+   * derivatives `{ start, end }`.
+   */
+  readonly ends?: NaturalEnds;
+  /**
+   * The parameter of each point, strictly increasing; default 0, 1, 2, … For 'closed', one
+   * more entry: the parameter at which the curve returns to points[0].
+   */
+  readonly params?: readonly number[];
+}
+
+type Kind = "natural" | "not-a-knot" | "closed" | "given";
+
+interface Setup {
+  kind: Kind;
+  t: number[];
+  start?: 1 | 2;
+  end?: 1 | 2;
+}
+
+function checkEnd(e: unknown, what: string, dim: number): { derivative: 1 | 2; value: number[] } {
+  if (typeof e !== "object" || e === null) throw new TypeError(`${what} must be { derivative: 1 | 2, value: [...] }, got ${describe(e)}`);
+  const d = (e as EndDerivative).derivative;
+  if (d !== 1 && d !== 2) throw new RangeError(`${what}.derivative must be 1 or 2, got ${describe(d)}`);
+  return { derivative: d, value: vector((e as EndDerivative).value, `${what}.value`, dim) };
+}
+
+/**
+ * The global C2 interpolating cubic spline through `points`. Inputs for `weights`: the
+ * points, then (with given end derivatives) the start and end values.
+ */
+export function naturalSpline(points: readonly Point[], options: NaturalSplineOptions = {}): PolyCurve {
+  const ends = options.ends ?? "natural";
+  const closed = ends === "closed";
+  const pts = checkPoints(points, "points", closed ? 3 : 2, closed ? "a closed natural spline" : "a natural spline");
+  const N = pts.length;
+  const dim = pts[0]!.length;
+  const count = closed ? N + 1 : N;
+  const t = options.params === undefined ? Array.from({ length: count }, (_, i) => i) : increasing(options.params, "params", count);
+  let setup: Setup;
+  const extra: number[][] = [];
+  if (ends === "natural" || ends === "not-a-knot" || ends === "closed") {
+    setup = { kind: ends, t };
+  } else if (typeof ends === "object" && ends !== null) {
+    const s = checkEnd((ends as { start: unknown }).start, "ends.start", dim);
+    const e = checkEnd((ends as { end: unknown }).end, "ends.end", dim);
+    setup = { kind: "given", t, start: s.derivative, end: e.derivative };
+    extra.push(s.value, e.value);
+  } else {
+    throw new RangeError(`ends must be 'natural', 'not-a-knot', 'closed' or { start, end }, got ${describe(ends)}`);
+  }
+  return build(setup, [...pts, ...extra], N, dim);
+}
+
+/** Builds the spline from its inputs (points, then end values); linear in the inputs. */
+function build(setup: Setup, inputs: readonly (readonly number[])[], N: number, dim: number): PolyCurve {
+  const { t, kind } = setup;
+  const P = inputs.slice(0, N);
+  const closed = kind === "closed";
+  const segs = closed ? N : N - 1;
+  const at = (i: number) => P[i % N]!;
+  const h: number[] = [];
+  const delta: number[][] = [];
+  for (let i = 0; i < segs; i++) {
+    h.push(t[i + 1]! - t[i]!);
+    delta.push(at(i + 1).map((x, c) => (x - at(i)[c]!) / h[i]!));
+  }
+  const m = closed ? closedTangents(h, delta) : openTangents(setup, h, delta, inputs.slice(N), dim);
+  const pieces: PieceSpec[] = [];
+  for (let i = 0; i < segs; i++) pieces.push(hermitePiece(t[i]!, t[i + 1]!, at(i), m[i]!, at(i + 1), m[(i + 1) % m.length]!));
+  return new PolyCurve({
+    pieces,
+    degree: 3,
+    dimension: dim,
+    controlCount: inputs.length,
+    linear: (units) => build(setup, units, N, units[0]!.length),
+  });
+}
+
+/** Tangents of the open spline: one tridiagonal solve, rows as derived in the file header. */
+function openTangents(setup: Setup, h: number[], delta: number[][], values: readonly (readonly number[])[], dim: number): number[][] {
+  const n = h.length + 1; // number of points
+  const a = new Array<number>(n).fill(0);
+  const b = new Array<number>(n).fill(0);
+  const c = new Array<number>(n).fill(0);
+  const r: number[][] = [];
+  const comb = (x: number, u: readonly number[], y: number, v: readonly number[]) => u.map((ui, k) => x * ui + y * v[k]!);
+  // Interior rows: C2 at t_i, h_i m_{i−1} + 2(h_{i−1} + h_i) m_i + h_{i−1} m_{i+1} = 3(h_i δ_{i−1} + h_{i−1} δ_i).
+  for (let i = 1; i < n - 1; i++) {
+    a[i] = h[i]!;
+    b[i] = 2 * (h[i - 1]! + h[i]!);
+    c[i] = h[i - 1]!;
+    r[i] = comb(3 * h[i]!, delta[i - 1]!, 3 * h[i - 1]!, delta[i]!);
+  }
+  const zero = new Array<number>(dim).fill(0);
+  const L = n - 2; // last segment
+  if (setup.kind === "not-a-knot" && n === 3) {
+    // Both conditions fall on the one interior point: the spline is the parabola through
+    // the three points, whose slopes are δ0 ∓ D·h0 and δ0 + D(h0 + 2h1), D = (δ1 − δ0)/(h0 + h1).
+    const D = comb(1 / (h[0]! + h[1]!), delta[1]!, -1 / (h[0]! + h[1]!), delta[0]!);
+    return [comb(1, delta[0]!, -h[0]!, D), comb(1, delta[0]!, h[0]!, D), comb(1, delta[0]!, h[0]! + 2 * h[1]!, D)];
+  }
+  if (setup.kind === "not-a-knot" && n >= 4) {
+    // f‴ continuous at t_1 (and t_{n−2}), with the third point's row eliminated so that the
+    // system stays tridiagonal.
+    const d0 = h[0]! + h[1]!;
+    b[0] = h[1]!;
+    c[0] = d0;
+    r[0] = comb(((h[0]! + 2 * d0) * h[1]!) / d0, delta[0]!, (h[0]! * h[0]!) / d0, delta[1]!);
+    const d1 = h[L - 1]! + h[L]!;
+    a[n - 1] = d1;
+    b[n - 1] = h[L - 1]!;
+    r[n - 1] = comb((h[L]! * h[L]!) / d1, delta[L - 1]!, ((2 * d1 + h[L]!) * h[L - 1]!) / d1, delta[L]!);
+  } else {
+    // 'natural' (and 'not-a-knot' on two points, which is the line): f″ = 0, or a given
+    // first or second derivative, at each end.
+    const start = setup.kind === "given" ? setup.start! : 2;
+    const end = setup.kind === "given" ? setup.end! : 2;
+    const sv = setup.kind === "given" ? values[0]! : zero;
+    const ev = setup.kind === "given" ? values[1]! : zero;
+    if (start === 1) {
+      b[0] = 1;
+      r[0] = sv.slice();
+    } else {
+      // f″(t_0) = (6δ_0 − 4m_0 − 2m_1)/h_0 = a  ⇒  2m_0 + m_1 = 3δ_0 − a h_0/2
+      b[0] = 2;
+      c[0] = 1;
+      r[0] = comb(3, delta[0]!, -h[0]! / 2, sv);
+    }
+    if (end === 1) {
+      b[n - 1] = 1;
+      r[n - 1] = ev.slice();
+    } else {
+      // f″(t_end) = (−6δ + 2m_{n−2} + 4m_{n−1})/h = b  ⇒  m_{n−2} + 2m_{n−1} = 3δ + b h/2
+      a[n - 1] = 1;
+      b[n - 1] = 2;
+      r[n - 1] = comb(3, delta[L]!, h[L]! / 2, ev);
+    }
+  }
+  return solveTridiagonal(a, b, c, r);
+}
+
+/** Tangents of the closed (periodic) spline: the interior rows, wrapped around. */
+function closedTangents(h: number[], delta: number[][]): number[][] {
+  const n = h.length; // points = segments
+  const a: number[] = [], b: number[] = [], c: number[] = [], r: number[][] = [];
+  for (let i = 0; i < n; i++) {
+    const hp = h[(i - 1 + n) % n]!;
+    const hi = h[i]!;
+    a.push(hi);
+    b.push(2 * (hp + hi));
+    c.push(hp);
+    const dp = delta[(i - 1 + n) % n]!, di = delta[i]!;
+    r.push(dp.map((x, k) => 3 * (hi * x + hp * di[k]!)));
+  }
+  return solveCyclic(a, b, c, a[0]!, c[n - 1]!, r);
+}

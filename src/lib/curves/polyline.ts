@@ -1,0 +1,57 @@
+/**
+ * Chains of line segments (tutorial §3.1 and §4.2, Figure 3): the shared-point scheme, with
+ * local control, and the endpoint-and-midpoint dependency scheme, without it.
+ */
+import type { Point } from "../types.js";
+import { CONSTRAINTS, basisMatrix } from "../constraints.js";
+import { PolyCurve, type PieceSpec } from "../polynomial.js";
+import { points as checkPoints } from "../validate.js";
+
+let lineBasisCache: number[][] | null = null;
+let midpointBasisCache: number[][] | null = null;
+
+/**
+ * Line segments through `points`, segment k from points[k] to points[k+1] on t ∈ [k, k+1]
+ * (shared points, §4.2 scheme 1). Basis from f(0), f(1): [[1, 0], [−1, 1]].
+ */
+export function polyline(points: readonly Point[]): PolyCurve {
+  const pts = checkPoints(points, "points", 2, "a polyline");
+  lineBasisCache ??= basisMatrix(CONSTRAINTS.line);
+  const basis = lineBasisCache;
+  const pieces: PieceSpec[] = [];
+  for (let k = 0; k + 1 < pts.length; k++) {
+    pieces.push({ t0: k, t1: k + 1, basis, controls: [pts[k]!, pts[k + 1]!], window: [k, k + 1] });
+  }
+  return new PolyCurve({ pieces, degree: 1, dimension: pts[0]!.length, controlCount: pts.length });
+}
+
+/**
+ * The non-local chain of Figure 3: points[0] is where the chain starts, points[k+1] is the
+ * midpoint of segment k. Each segment is fixed by f(0) and f(0.5) (basis [[1, 0], [−2, 2]]),
+ * and its start is copied from the end of the one before (§4.2 scheme 2, dependency), so
+ * moving one midpoint moves every later segment.
+ */
+export function midpointChain(points: readonly Point[]): PolyCurve {
+  const pts = checkPoints(points, "points", 2, "a midpoint chain");
+  return buildMidpoint(pts);
+}
+
+function buildMidpoint(pts: readonly (readonly number[])[]): PolyCurve {
+  midpointBasisCache ??= basisMatrix([{ u: 0 }, { u: 0.5 }]);
+  const basis = midpointBasisCache;
+  const pieces: PieceSpec[] = [];
+  let start = pts[0]!.slice();
+  for (let k = 0; k + 1 < pts.length; k++) {
+    const mid = pts[k + 1]!.slice();
+    pieces.push({ t0: k, t1: k + 1, basis, controls: [start, mid] });
+    // f(1) = a0 + a1 with a = B · [start, mid].
+    start = start.map((x, c) => basis[0]![0]! * x + basis[0]![1]! * mid[c]! + basis[1]![0]! * x + basis[1]![1]! * mid[c]!);
+  }
+  return new PolyCurve({
+    pieces,
+    degree: 1,
+    dimension: pts[0]!.length,
+    controlCount: pts.length,
+    linear: (units) => buildMidpoint(units),
+  });
+}

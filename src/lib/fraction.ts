@@ -1,0 +1,62 @@
+/**
+ * Exact display values for matrix entries. The tutorial prints its matrices with entries
+ * like 1/6, −1/2 and 2/3; the engine computes them in floating point. `fraction` finds the
+ * fraction with the smallest denominator that rounds to the same double (to within a few
+ * ulps), using the continued-fraction expansion of x, whose convergents are the best
+ * rational approximations.
+ */
+
+export interface Fraction {
+  /** Numerator, carrying the sign. */
+  readonly numerator: number;
+  /** Denominator, ≥ 1. */
+  readonly denominator: number;
+}
+
+/**
+ * The shortest fraction p/q (q ≤ `maxDenominator`) equal to x up to `tolerance` relative
+ * error (default 1e-12, a few thousand ulps, enough to absorb rounding in a 6×6 inverse),
+ * or null when there is none, e.g. for √2 or for 0.1234567.
+ */
+export function fraction(x: number, maxDenominator = 10000, tolerance = 1e-12): Fraction | null {
+  if (!Number.isFinite(x)) return null;
+  const sign = x < 0 ? -1 : 1;
+  const a = Math.abs(x);
+  const tol = tolerance * Math.max(1, a);
+  // Convergents h_k / k_k of the continued fraction [a0; a1, a2, …].
+  let h0 = 0, h1 = 1; // h_{k-2}, h_{k-1}
+  let k0 = 1, k1 = 0;
+  let rest = a;
+  for (let step = 0; step < 64; step++) {
+    const ai = Math.floor(rest);
+    const h = ai * h1 + h0;
+    const k = ai * k1 + k0;
+    if (k > maxDenominator || !Number.isSafeInteger(h)) return null;
+    if (Math.abs(h / k - a) <= tol) {
+      return { numerator: sign * h || 0, denominator: k };
+    }
+    h0 = h1; h1 = h;
+    k0 = k1; k1 = k;
+    const frac = rest - ai;
+    if (frac < 1e-300) return null;
+    rest = 1 / frac;
+  }
+  return null;
+}
+
+/**
+ * A matrix entry as the UI shows it: "1/6", "−1/2", "3", or, when no short fraction
+ * equals it, the decimal rounded to `digits` significant digits. Uses the true minus sign.
+ */
+export function formatEntry(x: number, digits = 4): string {
+  const f = fraction(x);
+  let text: string;
+  if (f) {
+    text = f.denominator === 1 ? String(f.numerator) : `${f.numerator}/${f.denominator}`;
+  } else if (Number.isFinite(x)) {
+    text = String(Number(x.toPrecision(digits)));
+  } else {
+    text = String(x);
+  }
+  return text.replace("-", "−");
+}

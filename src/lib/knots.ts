@@ -1,0 +1,53 @@
+/**
+ * Knot-vector builders for the ways §6.3 of the tutorial handles the ends of a B-spline.
+ * Each returns `count + order` knots for `count` control points.
+ */
+import { finite, integer } from "./validate.js";
+
+function check(count: number, order: number): void {
+  integer(order, "order", 1);
+  integer(count, "count", 1);
+  if (count < order) throw new RangeError(`a B-spline of order ${order} needs at least ${order} control points, got ${count}`);
+}
+
+/**
+ * Uniform knots start, start + step, … (§6.3 ways 1 and 2: restrict the parameter to the
+ * useful range [u_{d−1}, u_n], or add control points and knots beyond the ends).
+ */
+export function uniformKnots(count: number, order: number, start = 0, step = 1): number[] {
+  check(count, order);
+  finite(start, "start");
+  finite(step, "step");
+  if (!(step > 0)) throw new RangeError(`step must be positive, got ${step}`);
+  return Array.from({ length: count + order }, (_, i) => start + i * step);
+}
+
+/**
+ * Clamped ("open") knots: the first and last knot repeated `order` times, uniform in
+ * between, so the curve starts at the first control point and ends at the last (§6.3,
+ * "repeat the first and last knot"). The domain is [start, end], by default
+ * [0, count − order + 1] (one unit per span).
+ */
+export function clampedKnots(count: number, order: number, start = 0, end = count - order + 1): number[] {
+  check(count, order);
+  finite(start, "start");
+  finite(end, "end");
+  if (!(end > start)) throw new RangeError(`end must be greater than start, got [${start}, ${end}]`);
+  const spans = count - order + 1;
+  const knots: number[] = [];
+  for (let i = 0; i < order; i++) knots.push(start);
+  for (let i = 1; i < spans; i++) knots.push(start + ((end - start) * i) / spans);
+  for (let i = 0; i < order; i++) knots.push(end);
+  return knots;
+}
+
+/** Multiplicity of each distinct knot value, in order: [[value, count], …]. */
+export function knotMultiplicities(knots: readonly number[]): [number, number][] {
+  const out: [number, number][] = [];
+  for (const k of knots) {
+    const last = out[out.length - 1];
+    if (last && last[0] === k) last[1]++;
+    else out.push([k, 1]);
+  }
+  return out;
+}

@@ -1,0 +1,153 @@
+/**
+ * Small dense matrices: just what the constraint engine needs. Sizes are (degree + 1)², so
+ * plain arrays and O(n³) Gauss–Jordan elimination with partial pivoting are the right tools.
+ */
+import type { Matrix } from "./types.js";
+
+export function identity(n: number): number[][] {
+  const m: number[][] = [];
+  for (let i = 0; i < n; i++) {
+    const row = new Array<number>(n).fill(0);
+    row[i] = 1;
+    m.push(row);
+  }
+  return m;
+}
+
+/** A · B. */
+export function multiply(a: Matrix, b: Matrix): number[][] {
+  const n = a.length;
+  const k = b.length;
+  const m = k === 0 ? 0 : b[0]!.length;
+  const out: number[][] = [];
+  for (let i = 0; i < n; i++) {
+    const ai = a[i]!;
+    if (ai.length !== k) throw new RangeError(`multiply: a has ${ai.length} columns, b has ${k} rows`);
+    const row = new Array<number>(m).fill(0);
+    for (let j = 0; j < k; j++) {
+      const aij = ai[j]!;
+      if (aij === 0) continue;
+      const bj = b[j]!;
+      for (let c = 0; c < m; c++) row[c]! += aij * bj[c]!;
+    }
+    out.push(row);
+  }
+  return out;
+}
+
+export function transpose(a: Matrix): number[][] {
+  const rows = a.length;
+  const cols = rows === 0 ? 0 : a[0]!.length;
+  const out: number[][] = [];
+  for (let c = 0; c < cols; c++) {
+    const row = new Array<number>(rows);
+    for (let r = 0; r < rows; r++) row[r] = a[r]![c]!;
+    out.push(row);
+  }
+  return out;
+}
+
+/**
+ * Relative size below which a pivot counts as zero. The constraint matrices of the
+ * tutorial hold small integers, powers of simple fractions and factorials, so a true
+ * dependency leaves a residue of a few ulps while a genuine pivot is far larger.
+ */
+const PIVOT_EPS = 1e-11;
+
+/**
+ * Solves A · X = B for X by Gauss–Jordan elimination with partial pivoting.
+ * Returns null when A is singular (to working precision); callers turn that into an
+ * error that says which row depends on which.
+ */
+export function solve(a: Matrix, b: Matrix): number[][] | null {
+  const n = a.length;
+  const m = b.length === 0 ? 0 : b[0]!.length;
+  // 1. Copy into a work array [A | B], each row scaled to unit max-norm so that the pivot
+  //    threshold means the same thing for every row (row scaling does not change X).
+  const w: number[][] = [];
+  for (let i = 0; i < n; i++) {
+    const ai = a[i]!;
+    if (ai.length !== n) throw new RangeError(`solve: matrix must be square, row ${i} has ${ai.length} entries for ${n} rows`);
+    let scale = 0;
+    for (let j = 0; j < n; j++) scale = Math.max(scale, Math.abs(ai[j]!));
+    if (scale === 0) return null;
+    const row = new Array<number>(n + m);
+    for (let j = 0; j < n; j++) row[j] = ai[j]! / scale;
+    for (let j = 0; j < m; j++) row[n + j] = b[i]![j]! / scale;
+    w.push(row);
+  }
+  // 2. Eliminate column by column, choosing the largest pivot below the diagonal.
+  for (let col = 0; col < n; col++) {
+    let piv = col;
+    for (let r = col + 1; r < n; r++) if (Math.abs(w[r]![col]!) > Math.abs(w[piv]![col]!)) piv = r;
+    if (Math.abs(w[piv]![col]!) < PIVOT_EPS) return null;
+    if (piv !== col) [w[piv], w[col]] = [w[col]!, w[piv]!];
+    const pr = w[col]!;
+    const inv = 1 / pr[col]!;
+    for (let j = col; j < n + m; j++) pr[j]! *= inv;
+    for (let r = 0; r < n; r++) {
+      if (r === col) continue;
+      const rr = w[r]!;
+      const f = rr[col]!;
+      if (f === 0) continue;
+      for (let j = col; j < n + m; j++) rr[j]! -= f * pr[j]!;
+    }
+  }
+  // 3. Read X off the right-hand block.
+  return w.map((row) => row.slice(n));
+}
+
+/** A⁻¹, or null when A is singular. */
+export function inverse(a: Matrix): number[][] | null {
+  return solve(a, identity(a.length));
+}
+
+/**
+ * Finds the first row of `a` that is a linear combination of the rows before it, and the
+ * combination: `a[dependent] = Σ coefficients[k] · a[on[k]]`. Returns null when the rows are
+ * independent. Used to explain a singular constraint set.
+ */
+export function firstDependentRow(
+  a: Matrix,
+): { dependent: number; on: number[]; coefficients: number[] } | null {
+  const n = a.length;
+  // Gram–Schmidt on the rows, keeping for each orthogonalised row its expression in the
+  // original rows, so that a vanishing residue tells us the combination directly.
+  const basis: { v: number[]; expr: number[] }[] = [];
+  for (let i = 0; i < n; i++) {
+    const row = a[i]!.slice();
+    const norm0 = Math.hypot(...row);
+    const expr = new Array<number>(n).fill(0);
+    expr[i] = 1;
+    for (const { v, expr: e } of basis) {
+      let dot = 0;
+      for (let j = 0; j < row.length; j++) dot += row[j]! * v[j]!;
+      for (let j = 0; j < row.length; j++) row[j]! -= dot * v[j]!;
+      for (let j = 0; j < n; j++) expr[j]! -= dot * e[j]!;
+    }
+    const norm = Math.hypot(...row);
+    if (norm0 === 0 || norm <= PIVOT_EPS * norm0) {
+      // row i = −Σ_{j<i} expr[j] · a[j]
+      const on: number[] = [];
+      const coefficients: number[] = [];
+      for (let j = 0; j < i; j++) {
+        const c = -expr[j]!;
+        if (Math.abs(c) > 1e-9) {
+          on.push(j);
+          coefficients.push(cleanNumber(c));
+        }
+      }
+      return { dependent: i, on, coefficients };
+    }
+    for (let j = 0; j < row.length; j++) row[j]! /= norm;
+    for (let j = 0; j < n; j++) expr[j]! /= norm;
+    basis.push({ v: row, expr });
+  }
+  return null;
+}
+
+/** Rounds values that are within a few ulps of a simple decimal, for readable messages. */
+function cleanNumber(x: number): number {
+  const r = Math.round(x * 1e9) / 1e9;
+  return Math.abs(r - x) < 1e-9 ? r : x;
+}

@@ -1,0 +1,352 @@
+/**
+ * The one evaluator: a curve made of polynomial segments in the power basis, each segment
+ * `f(u) = [1 u … uⁿ] · B · p` with `u = (t − t0)/(t1 − t0)`. The coefficients `a = B · p` are
+ * multiplied out once, when the curve is made, and stored flat so that evaluation is Horner's
+ * rule over a Float64Array.
+ */
+import type { Curve, Segment } from "./types.js";
+import { finite, integer } from "./validate.js";
+
+/** One segment as a family describes it. */
+export interface PieceSpec {
+  readonly t0: number;
+  readonly t1: number;
+  /** (degree + 1) × controls.length; may be shared between pieces (never mutated). */
+  readonly basis: readonly (readonly number[])[];
+  /** controls.length × dimension. */
+  readonly controls: readonly (readonly number[])[];
+  /**
+   * Which curve input each control is, and by what factor: `controls[a] = scale[a] ·
+   * input[window[a]]`. Families whose controls depend on all inputs at once (the global
+   * natural spline, the natural chain) leave it out and give the curve a `linear` rebuild.
+   */
+  readonly window?: readonly number[];
+  readonly scale?: readonly number[];
+  /**
+   * The segment's Bézier (Bernstein) control points, when the family knows them exactly.
+   * Above degree 4 the power basis loses digits to cancellation (Farouki & Rajan 1987: the
+   * power form of a degree-20 Bézier curve evaluates to ~1e-8 relative error), so such curves
+   * are evaluated in Bernstein form instead; the basis matrix stays what the panels show.
+   */
+  readonly bezier?: readonly (readonly number[])[];
+}
+
+/** Degree above which curves whose pieces carry Bézier points are evaluated in Bernstein form. */
+export const BERNSTEIN_ABOVE = 4;
+
+export interface CurveSpec {
+  readonly pieces: readonly PieceSpec[];
+  readonly degree: number;
+  readonly dimension: number;
+  /** Number of curve inputs (points, then tangents …); weights have this length. */
+  readonly controlCount: number;
+  /**
+   * For families without windows: the same construction applied to other inputs (of any
+   * dimension, same count and order), used to derive the blending functions by linearity.
+   */
+  readonly linear?: (inputs: number[][]) => PolyCurve;
+}
+
+/** How far outside the domain a parameter may be and still count as rounding. */
+function slack(t0: number, t1: number): number {
+  return 1e-12 * Math.max(1, Math.abs(t0), Math.abs(t1));
+}
+
+/** n!/(n−m)!. */
+function falling(n: number, m: number): number {
+  let f = 1;
+  for (let j = 0; j < m; j++) f *= n - j;
+  return f;
+}
+
+/**
+ * The curve value behind every factory. Read-only after construction; the fields are for
+ * the library's own operations (sampling, arc length, drawing), which read the
+ * coefficients directly.
+ */
+export class PolyCurve implements Curve {
+  readonly domain: readonly [number, number];
+  readonly joints: readonly number[];
+  readonly degree: number;
+  readonly dimension: number;
+  readonly controlCount: number;
+  /** @internal Segment boundaries, `segments + 1` increasing values. */
+  readonly breaks: Float64Array;
+  /** @internal Power coefficients, `coef[((s·(degree+1)) + r)·dimension + c]`. */
+  readonly coef: Float64Array;
+  /** @internal Bernstein control points, same layout as coef, or null (see BERNSTEIN_ABOVE). */
+  readonly bern: Float64Array | null;
+  /** @internal */
+  readonly pieces: readonly PieceSpec[];
+  readonly #linear: CurveSpec["linear"];
+  #weightTable: Float64Array | null = null;
+  readonly #scratch: Float64Array | null;
+
+  constructor(spec: CurveSpec) {
+    const { pieces, degree, dimension } = spec;
+    if (pieces.length === 0) throw new RangeError("a curve needs at least one non-empty segment");
+    const n = pieces.length;
+    const rows = degree + 1;
+    const breaks = new Float64Array(n + 1);
+    const coef = new Float64Array(n * rows * dimension);
+    for (let s = 0; s < n; s++) {
+      const p = pieces[s]!;
+      breaks[s] = p.t0;
+      if (!(p.t1 > p.t0)) throw new RangeError(`segment ${s} is empty: [${p.t0}, ${p.t1}]`);
+      if (s > 0 && p.t0 !== pieces[s - 1]!.t1) throw new RangeError(`segment ${s} does not start where segment ${s - 1} ends`);
+      const { basis, controls } = p;
+      const k = controls.length;
+      for (let r = 0; r < rows; r++) {
+        const br = basis[r]!;
+        const o = (s * rows + r) * dimension;
+        for (let i = 0; i < k; i++) {
+          const w = br[i]!;
+          if (w === 0) continue;
+          const ci = controls[i]!;
+          for (let c = 0; c < dimension; c++) coef[o + c]! += w * ci[c]!;
+        }
+      }
+    }
+    breaks[n] = pieces[n - 1]!.t1;
+    for (const x of coef) {
+      if (!Number.isFinite(x)) throw new RangeError("the curve's coefficients are not finite; the inputs are too large");
+    }
+    let bern: Float64Array | null = null;
+    if (degree > BERNSTEIN_ABOVE && pieces.every((p) => p.bezier && p.bezier.length === rows)) {
+      bern = new Float64Array(n * rows * dimension);
+      for (let s = 0; s < n; s++) {
+        const bz = pieces[s]!.bezier!;
+        for (let r = 0; r < rows; r++) for (let c = 0; c < dimension; c++) bern[(s * rows + r) * dimension + c] = bz[r]![c]!;
+      }
+    }
+    this.bern = bern;
+    this.#scratch = bern ? new Float64Array(rows) : null;
+    this.breaks = breaks;
+    this.coef = coef;
+    this.pieces = pieces;
+    this.degree = degree;
+    this.dimension = dimension;
+    this.controlCount = spec.controlCount;
+    this.#linear = spec.linear;
+    this.domain = Object.freeze([breaks[0]!, breaks[n]!] as [number, number]);
+    this.joints = Object.freeze(Array.from(breaks));
+    Object.freeze(this);
+  }
+
+  /** Number of non-empty segments. */
+  get segments(): number {
+    return this.breaks.length - 1;
+  }
+
+  /**
+   * The segment that evaluates t: the one to the right at a joint, the last at the end.
+   * Throws a RangeError outside the domain (beyond rounding).
+   */
+  locate(t: number): number {
+    const b = this.breaks;
+    const n = b.length - 1;
+    finite(t, "t");
+    const lo = b[0]!, hi = b[n]!;
+    if (t < lo || t > hi) {
+      const eps = slack(lo, hi);
+      if (t < lo - eps || t > hi + eps) {
+        throw new RangeError(`t = ${t} is outside the curve's domain [${lo}, ${hi}]`);
+      }
+    }
+    if (t >= b[n - 1]!) return n - 1;
+    if (t < b[1]!) return 0;
+    let a = 1, z = n - 1; // invariant: b[a] <= t < b[z]
+    while (z - a > 1) {
+      const m = (a + z) >> 1;
+      if (t >= b[m]!) a = m;
+      else z = m;
+    }
+    return a;
+  }
+
+  /** Local parameter of t in segment s (clamped into [0, 1] to absorb rounding). */
+  local(s: number, t: number): number {
+    const t0 = this.breaks[s]!, t1 = this.breaks[s + 1]!;
+    const u = (t - t0) / (t1 - t0);
+    return u < 0 ? 0 : u > 1 ? 1 : u;
+  }
+
+  point(t: number): number[] {
+    const s = this.locate(t);
+    return this.evalLocal(s, this.local(s, t), 0, new Array<number>(this.dimension));
+  }
+
+  derivative(t: number, order = 1): number[] {
+    integer(order, "order", 0);
+    const s = this.locate(t);
+    const out = this.evalLocal(s, this.local(s, t), order, new Array<number>(this.dimension));
+    if (order > 0) {
+      const h = this.breaks[s + 1]! - this.breaks[s]!;
+      const f = h ** -order;
+      for (let c = 0; c < out.length; c++) out[c]! *= f;
+    }
+    return out;
+  }
+
+  /**
+   * d^m f/du^m of segment s at local u, written into `out` (no scaling to t). Horner's rule
+   * on the m-th derivative's coefficients.
+   */
+  evalLocal<T extends { [i: number]: number }>(s: number, u: number, m: number, out: T, offset = 0): T {
+    const dim = this.dimension;
+    const deg = this.degree;
+    const base = s * (deg + 1) * dim;
+    if (this.bern) return this.#evalBernstein(base, u, m, out, offset);
+    const coef = this.coef;
+    for (let c = 0; c < dim; c++) {
+      let v = 0;
+      for (let r = deg; r >= m; r--) v = v * u + falling(r, m) * coef[base + r * dim + c]!;
+      out[offset + c] = v;
+    }
+    return out;
+  }
+
+  /**
+   * Bernstein form: the m-th derivative's control points are n!/(n−m)! times the m-th forward
+   * differences, then Bernstein–Horner (Horner in u/(1−u), or in (1−u)/u past the middle, so
+   * the ratio stays ≤ 1).
+   */
+  #evalBernstein<T extends { [i: number]: number }>(base: number, u: number, m: number, out: T, offset: number): T {
+    const dim = this.dimension;
+    const n = this.degree;
+    const w = this.#scratch!;
+    const bern = this.bern!;
+    const k = n - m; // degree of the derivative
+    if (k < 0) {
+      for (let c = 0; c < dim; c++) out[offset + c] = 0;
+      return out;
+    }
+    const factor = falling(n, m);
+    const v = 1 - u;
+    for (let c = 0; c < dim; c++) {
+      for (let i = 0; i <= n; i++) w[i] = bern[base + i * dim + c]!;
+      for (let d = 0; d < m; d++) for (let i = 0; i < n - d; i++) w[i] = w[i + 1]! - w[i]!;
+      let acc: number;
+      if (u <= 0.5) {
+        const r = u / v;
+        let binom = 1;
+        acc = w[0]!;
+        let rp = 1;
+        for (let i = 1; i <= k; i++) {
+          binom = (binom * (k - i + 1)) / i;
+          rp *= r;
+          acc += binom * rp * w[i]!;
+        }
+        acc *= v ** k;
+      } else {
+        const r = v / u;
+        let binom = 1;
+        acc = w[k]!;
+        let rp = 1;
+        for (let i = 1; i <= k; i++) {
+          binom = (binom * (k - i + 1)) / i;
+          rp *= r;
+          acc += binom * rp * w[k - i]!;
+        }
+        acc *= u ** k;
+      }
+      out[offset + c] = factor * acc;
+    }
+    return out;
+  }
+
+  segmentAt(t: number): Segment {
+    const s = this.locate(t);
+    const p = this.pieces[s]!;
+    return {
+      index: s,
+      t0: this.breaks[s]!,
+      t1: this.breaks[s + 1]!,
+      basis: p.basis.map((r) => r.slice()),
+      controls: p.controls.map((r) => r.slice()),
+    };
+  }
+
+  weights(t: number, derivative = 0): Float64Array {
+    integer(derivative, "derivative", 0);
+    const s = this.locate(t);
+    const u = this.local(s, t);
+    const h = this.breaks[s + 1]! - this.breaks[s]!;
+    const scaleT = derivative === 0 ? 1 : h ** -derivative;
+    const out = new Float64Array(this.controlCount);
+    const p = this.pieces[s]!;
+    if (p.window) {
+      const rows = p.basis.length;
+      const k = p.controls.length;
+      for (let i = 0; i < k; i++) {
+        let v = 0;
+        for (let r = rows - 1; r >= derivative; r--) v = v * u + falling(r, derivative) * p.basis[r]![i]!;
+        out[p.window[i]!]! += v * (p.scale ? p.scale[i]! : 1) * scaleT;
+      }
+      return out;
+    }
+    // Global families: the coefficient of u^r for input j on every segment, from the same
+    // construction run on the unit inputs e_j (the curve is linear in its inputs).
+    const table = this.weightTable();
+    const N = this.controlCount;
+    const rows = this.degree + 1;
+    for (let j = 0; j < N; j++) {
+      let v = 0;
+      for (let r = rows - 1; r >= derivative; r--) v = v * u + falling(r, derivative) * table[(s * rows + r) * N + j]!;
+      out[j] = v * scaleT;
+    }
+    return out;
+  }
+
+  private weightTable(): Float64Array {
+    if (this.#weightTable) return this.#weightTable;
+    const N = this.controlCount;
+    const units = Array.from({ length: N }, (_, j) => {
+      const e = new Array<number>(N).fill(0);
+      e[j] = 1;
+      return e;
+    });
+    // Inputs of dimension N: coordinate j of the rebuilt curve is the weight of input j.
+    // A private cache (private fields are outside Object.freeze): the curve's values never change.
+    const rebuilt = this.#linear!(units);
+    this.#weightTable = rebuilt.coef;
+    return rebuilt.coef;
+  }
+}
+
+const adopted = new WeakMap<Curve, PolyCurve>();
+
+/**
+ * The library's own representation of any `Curve`: itself for curves made here; for
+ * another implementation of the interface, a PolyCurve rebuilt from its `segmentAt`
+ * between consecutive joints (memoized per curve).
+ */
+export function toPolyCurve(curve: Curve): PolyCurve {
+  if (curve instanceof PolyCurve) return curve;
+  let p = adopted.get(curve);
+  if (p) return p;
+  if (typeof curve !== "object" || curve === null || typeof curve.segmentAt !== "function" || !Array.isArray(curve.joints)) {
+    throw new TypeError("expected a Curve (an object with domain, joints and segmentAt)");
+  }
+  const pieces: PieceSpec[] = [];
+  let degree = 0;
+  let dimension = 0;
+  const j = curve.joints;
+  for (let k = 0; k + 1 < j.length; k++) {
+    if (!(j[k + 1]! > j[k]!)) continue;
+    const seg = curve.segmentAt(0.5 * (j[k]! + j[k + 1]!));
+    degree = Math.max(degree, seg.basis.length - 1);
+    dimension = seg.controls[0]?.length ?? 0;
+    pieces.push({ t0: j[k]!, t1: j[k + 1]!, basis: seg.basis, controls: seg.controls });
+  }
+  // Pad lower-degree segments with zero rows so that every segment has degree + 1 rows.
+  const padded = pieces.map((pc) => {
+    const cols = pc.basis[0]?.length ?? 0;
+    const rows = pc.basis.map((r) => r.slice());
+    while (rows.length < degree + 1) rows.push(new Array<number>(cols).fill(0));
+    return { ...pc, basis: rows };
+  });
+  p = new PolyCurve({ pieces: padded, degree, dimension, controlCount: curve.controlCount ?? 0 });
+  adopted.set(curve, p);
+  return p;
+}

@@ -1,0 +1,204 @@
+/**
+ * Turning curves into numbers and drawings: evenly spaced samples into a Float64Array, and
+ * paths into any sink with moveTo / lineTo / bezierCurveTo (a canvas 2D context is one),
+ * with exact cubic Bézier output for segments of degree ≤ 3.
+ */
+import type { Curve, PathSink } from "./types.js";
+import { toPolyCurve, type PolyCurve } from "./polynomial.js";
+import { finite, integer } from "./validate.js";
+
+/**
+ * Samples every segment at u = j/perSegment, j = 0 … perSegment − 1, then the curve's end
+ * point: (segments · perSegment + 1) points, interleaved [x0, y0, x1, y1, …]. Writes into
+ * `out` when given (a RangeError if it is too short) and returns it; nothing is allocated
+ * per sample.
+ */
+export function sample(curve: Curve, perSegment: number, out?: Float64Array): Float64Array {
+  const c = toPolyCurve(curve);
+  integer(perSegment, "perSegment", 1);
+  const dim = c.dimension, deg = c.degree, nseg = c.segments;
+  const need = (nseg * perSegment + 1) * dim;
+  if (out !== undefined && !(out instanceof Float64Array)) throw new TypeError("out must be a Float64Array");
+  if (out && out.length < need) {
+    throw new RangeError(`out has ${out.length} entries; ${nseg} segments × ${perSegment} + 1 points of dimension ${dim} need ${need}`);
+  }
+  const res = out ?? new Float64Array(need);
+  const coef = c.coef;
+  const stride = (deg + 1) * dim;
+  if (dim === 2 && deg === 3) {
+    // The common case, unrolled: cubic segments in the plane.
+    let o = 0;
+    for (let s = 0; s < nseg; s++) {
+      const b = s * 8;
+      const x0 = coef[b]!, y0 = coef[b + 1]!, x1 = coef[b + 2]!, y1 = coef[b + 3]!;
+      const x2 = coef[b + 4]!, y2 = coef[b + 5]!, x3 = coef[b + 6]!, y3 = coef[b + 7]!;
+      for (let j = 0; j < perSegment; j++) {
+        const u = j / perSegment;
+        res[o++] = ((x3 * u + x2) * u + x1) * u + x0;
+        res[o++] = ((y3 * u + y2) * u + y1) * u + y0;
+      }
+    }
+    const b = (nseg - 1) * 8;
+    res[o++] = coef[b]! + coef[b + 2]! + coef[b + 4]! + coef[b + 6]!;
+    res[o] = coef[b + 1]! + coef[b + 3]! + coef[b + 5]! + coef[b + 7]!;
+    return res;
+  }
+  let o = 0;
+  if (c.bern) {
+    for (let s = 0; s < nseg; s++) {
+      for (let j = 0; j < perSegment; j++, o += dim) c.evalLocal(s, j / perSegment, 0, res, o);
+    }
+    c.evalLocal(nseg - 1, 1, 0, res, o);
+    return res;
+  }
+  for (let s = 0; s < nseg; s++) {
+    const base = s * stride;
+    for (let j = 0; j < perSegment; j++) {
+      const u = j / perSegment;
+      for (let k = 0; k < dim; k++) {
+        let v = coef[base + deg * dim + k]!;
+        for (let r = deg - 1; r >= 0; r--) v = v * u + coef[base + r * dim + k]!;
+        res[o++] = v;
+      }
+    }
+  }
+  const base = (nseg - 1) * stride;
+  for (let k = 0; k < dim; k++) {
+    let v = 0;
+    for (let r = 0; r <= deg; r++) v += coef[base + r * dim + k]!;
+    res[o++] = v;
+  }
+  return res;
+}
+
+/** The cubic Bézier control points (x, y only) of segment s on [u0, u1], from its power form. */
+function cubicOf(c: PolyCurve, s: number, u0: number, u1: number, out: number[]): number[] {
+  // Reparameterize v ∈ [0, 1] ↦ u = u0 + (u1 − u0)v, then b0 = a0, b1 = a0 + a1/3,
+  // b2 = a0 + 2a1/3 + a2/3, b3 = a0 + a1 + a2 + a3 (the inverse of the cubic Bernstein matrix).
+  const dim = c.dimension, deg = c.degree;
+  const h = u1 - u0;
+  for (let k = 0; k < 2; k++) {
+    const a = [0, 0, 0, 0];
+    // Taylor coefficients at u0, scaled by h^r: a_r = f^(r)(u0) h^r / r!
+    const base = s * (deg + 1) * dim;
+    for (let r = 0; r <= Math.min(deg, 3); r++) {
+      let v = 0;
+      for (let q = deg; q >= r; q--) {
+        let f = 1;
+        for (let j = 0; j < r; j++) f *= q - j;
+        v = v * u0 + f * c.coef[base + q * dim + k]!;
+      }
+      let fact = 1;
+      for (let j = 2; j <= r; j++) fact *= j;
+      a[r] = (v * h ** r) / fact;
+    }
+    out[k] = a[0]!;
+    out[2 + k] = a[0]! + a[1]! / 3;
+    out[4 + k] = a[0]! + (2 * a[1]!) / 3 + a[2]! / 3;
+    out[6 + k] = a[0]! + a[1]! + a[2]! + a[3]!;
+  }
+  return out;
+}
+
+export interface DrawOptions {
+  /**
+   * For segments of degree above 3, which have no exact cubic form: the largest distance
+   * allowed between the curve and the cubic pieces drawn for it (default 0.25, a quarter of
+   * a pixel in screen units).
+   */
+  readonly tolerance?: number;
+}
+
+/**
+ * Draws the curve's first two coordinates into `sink`: lineTo for straight segments, one
+ * exact bezierCurveTo per segment of degree 2 or 3, and cubic Hermite pieces within
+ * `tolerance` for higher degrees. A moveTo starts every piece that does not begin where the
+ * previous one ended (the curve is discontinuous there); a degree-0 segment is a dot.
+ */
+export function drawPath(curve: Curve, sink: PathSink, options: DrawOptions = {}): void {
+  const c = toPolyCurve(curve);
+  const tol = finite(options.tolerance ?? 0.25, "tolerance");
+  if (!(tol > 0)) throw new RangeError(`tolerance must be positive, got ${tol}`);
+  if (c.dimension < 2) throw new RangeError("drawing needs points with at least two coordinates");
+  const deg = c.degree;
+  const b = new Array<number>(8);
+  const p = [0, 0, 0, 0, 0, 0, 0, 0];
+  let lastX = NaN, lastY = NaN;
+  const start = (x: number, y: number) => {
+    const scale = 1e-12 * Math.max(1, Math.abs(x), Math.abs(y));
+    if (!(Math.abs(x - lastX) <= scale && Math.abs(y - lastY) <= scale)) sink.moveTo(x, y);
+  };
+  for (let s = 0; s < c.segments; s++) {
+    if (deg <= 3) {
+      cubicOf(c, s, 0, 1, b);
+      start(b[0]!, b[1]!);
+      if (deg === 0) sink.lineTo(b[0]!, b[1]!);
+      else if (deg === 1) sink.lineTo(b[6]!, b[7]!);
+      else sink.bezierCurveTo(b[2]!, b[3]!, b[4]!, b[5]!, b[6]!, b[7]!);
+      lastX = b[6]!;
+      lastY = b[7]!;
+      continue;
+    }
+    // Higher degree: split [0, 1] until each piece's cubic (matching position and
+    // derivative at both ends) stays within tol of the curve at three interior points.
+    const e0 = c.evalLocal(s, 0, 0, p, 0);
+    start(e0[0]!, e0[1]!);
+    const stack: [number, number, number][] = [[0, 1, 0]];
+    while (stack.length) {
+      const [u0, u1, depth] = stack.pop()!;
+      const h = u1 - u0;
+      const P0 = c.evalLocal(s, u0, 0, [0, 0, 0], 0), D0 = c.evalLocal(s, u0, 1, [0, 0, 0], 0);
+      const P1 = c.evalLocal(s, u1, 0, [0, 0, 0], 0), D1 = c.evalLocal(s, u1, 1, [0, 0, 0], 0);
+      const c1x = P0[0]! + (D0[0]! * h) / 3, c1y = P0[1]! + (D0[1]! * h) / 3;
+      const c2x = P1[0]! - (D1[0]! * h) / 3, c2y = P1[1]! - (D1[1]! * h) / 3;
+      let ok = depth >= 16;
+      if (!ok) {
+        ok = true;
+        for (const v of [0.25, 0.5, 0.75]) {
+          const w = 1 - v;
+          const bx = w * w * w * P0[0]! + 3 * w * w * v * c1x + 3 * w * v * v * c2x + v * v * v * P1[0]!;
+          const by = w * w * w * P0[1]! + 3 * w * w * v * c1y + 3 * w * v * v * c2y + v * v * v * P1[1]!;
+          const q = c.evalLocal(s, u0 + v * h, 0, [0, 0, 0], 0);
+          if (Math.hypot(bx - q[0]!, by - q[1]!) > tol) {
+            ok = false;
+            break;
+          }
+        }
+      }
+      if (ok) {
+        sink.bezierCurveTo(c1x, c1y, c2x, c2y, P1[0]!, P1[1]!);
+        lastX = P1[0]!;
+        lastY = P1[1]!;
+      } else {
+        const m = 0.5 * (u0 + u1);
+        stack.push([m, u1, depth + 1], [u0, m, depth + 1]);
+      }
+    }
+  }
+}
+
+export interface SvgOptions extends DrawOptions {
+  /** Decimal places written (default 3). */
+  readonly precision?: number;
+}
+
+/** The curve as the `d` attribute of an SVG path: "M x y C … L …". */
+export function svgPath(curve: Curve, options: SvgOptions = {}): string {
+  const digits = integer(options.precision ?? 3, "precision", 0);
+  const f = (x: number) => {
+    const s = x.toFixed(digits);
+    const t = s.includes(".") ? s.replace(/0+$/, "").replace(/\.$/, "") : s;
+    return t === "-0" ? "0" : t;
+  };
+  const parts: string[] = [];
+  drawPath(
+    curve,
+    {
+      moveTo: (x, y) => parts.push(`M${f(x)} ${f(y)}`),
+      lineTo: (x, y) => parts.push(`L${f(x)} ${f(y)}`),
+      bezierCurveTo: (a, b, c, d, x, y) => parts.push(`C${f(a)} ${f(b)} ${f(c)} ${f(d)} ${f(x)} ${f(y)}`),
+    },
+    options,
+  );
+  return parts.join("");
+}
