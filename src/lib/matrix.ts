@@ -62,8 +62,9 @@ const PIVOT_EPS = 1e-11;
 export function solve(a: Matrix, b: Matrix): number[][] | null {
   const n = a.length;
   const m = b.length === 0 ? 0 : b[0]!.length;
-  // 1. Copy into a work array [A | B], each row scaled to unit max-norm so that the pivot
-  //    threshold means the same thing for every row (row scaling does not change X).
+  // 1. Copy into a work array [A | B], each row scaled by the power of two nearest its
+  //    max-norm, so that the pivot threshold means the same thing for every row. Row
+  //    scaling does not change X, and powers of two scale without rounding.
   const w: number[][] = [];
   for (let i = 0; i < n; i++) {
     const ai = a[i]!;
@@ -71,6 +72,7 @@ export function solve(a: Matrix, b: Matrix): number[][] | null {
     let scale = 0;
     for (let j = 0; j < n; j++) scale = Math.max(scale, Math.abs(ai[j]!));
     if (scale === 0) return null;
+    scale = 2 ** Math.round(Math.log2(scale));
     const row = new Array<number>(n + m);
     for (let j = 0; j < n; j++) row[j] = ai[j]! / scale;
     for (let j = 0; j < m; j++) row[n + j] = b[i]![j]! / scale;
