@@ -1,0 +1,438 @@
+/**
+ * Pure edits of a scene. Every function takes a scene and returns a new one (structural
+ * sharing: curves that an edit does not touch keep their identity, so a renderer can tell
+ * what changed by `===`). Nothing here throws on bad user input: an edit that cannot be
+ * made returns the scene unchanged, and an edit that makes a curve unbuildable is kept (the
+ * app shows build()'s message and the last good curve, and the edit stays undoable).
+ */
+import { elevateBezier, insertKnot as boehmInsert, splitBezier } from "../lib/index.js";
+import { bsplineKnots } from "./build.js";
+import {
+  LIMITS,
+  makeCurveState,
+  type BSplineEnds,
+  type CurveState,
+  type Family,
+  type LabConstraint,
+  type Scene,
+  type ShowFlags,
+  type Vec,
+  type View,
+} from "./scene.js";
+
+const clamp = (x: number, lo: number, hi: number) => (x < lo ? lo : x > hi ? hi : x);
+const vec = (p: readonly number[]): Vec => [p[0]!, p[1]!];
+const lerp = (a: Vec, b: Vec, s: number): Vec => [a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1])];
+
+function clampCoord(p: readonly number[]): Vec {
+  const m = LIMITS.coordinate;
+  const f = (x: number) => (Number.isFinite(x) ? clamp(x, -m, m) : 0);
+  return [f(p[0]!), f(p[1]!)];
+}
+
+/** The scene with curve `ci` replaced by `next(curve)`; unchanged if ci is out of range. */
+export function withCurve(scene: Scene, ci: number, next: (c: CurveState) => CurveState): Scene {
+  const c = scene.curves[ci];
+  if (!c) return scene;
+  const n = next(c);
+  if (n === c) return scene;
+  const curves = scene.curves.slice();
+  curves[ci] = n;
+  return { ...scene, curves };
+}
+
+/** Changes settings of one curve (tension, alpha, ends, order, colour, …). */
+export function updateCurve(scene: Scene, ci: number, patch: Partial<CurveState>): Scene {
+  return withCurve(scene, ci, (c) => ({ ...c, ...patch }));
+}
+
+/** Moves control point `pi` of curve `ci` to `p` (world units). */
+export function movePoint(scene: Scene, ci: number, pi: number, p: readonly number[]): Scene {
+  return movePoints(scene, [{ curve: ci, point: pi, p }]);
+}
+
+/** Several point moves as one edit (a drag of points that several curves share). */
+export function movePoints(scene: Scene, moves: readonly { curve: number; point: number; p: readonly number[] }[]): Scene {
+  let curves: CurveState[] | null = null;
+  for (const m of moves) {
+    const src = (curves ?? scene.curves)[m.curve];
+    if (!src || m.point < 0 || m.point >= src.points.length) continue;
+    curves ??= scene.curves.slice();
+    const points = src.points.slice();
+    points[m.point] = clampCoord(m.p);
+    curves[m.curve] = { ...src, points };
+  }
+  return curves ? { ...scene, curves } : scene;
+}
+
+/** Sets the Hermite tangent (d/dt) at point i. */
+export function setTangent(scene: Scene, ci: number, i: number, v: readonly number[]): Scene {
+  return withCurve(scene, ci, (c) => {
+    if (i < 0 || i >= c.points.length) return c;
+    const tangents = fillTangents(c.points, c.tangents);
+    tangents[i] = clampCoord(v);
+    return { ...c, tangents };
+  });
+}
+
+/** Sets one of the natural chain's start conditions, f′(0) or f″(0). */
+export function setStartDerivative(scene: Scene, ci: number, which: "velocity" | "acceleration", v: readonly number[]): Scene {
+  return withCurve(scene, ci, (c) => ({ ...c, [which]: clampCoord(v) }));
+}
+
+/** Sets a Kochanek–Bartels value (T, C or B) at vertex i. */
+export function setTcb(scene: Scene, ci: number, i: number, key: "t" | "c" | "b", value: number): Scene {
+  return withCurve(scene, ci, (c) => {
+    if (i < 0 || i >= c.points.length || !Number.isFinite(value)) return c;
+    const tcb = fillTcb(c);
+    tcb[key][i] = value;
+    return { ...c, tcb };
+  });
+}
+
+/** Catmull-Rom-like tangents where none are given: (p_{i+1} − p_{i−1}) / 2, one-sided at the ends. */
+function fillTangents(points: readonly Vec[], tangents: readonly Vec[]): Vec[] {
+  return points.map((_, i) => {
+    const t = tangents[i];
+    if (t) return vec(t);
+    const a = points[Math.max(0, i - 1)]!, b = points[Math.min(points.length - 1, i + 1)]!;
+    const k = i === 0 || i === points.length - 1 ? 1 : 0.5;
+    return [k * (b[0] - a[0]), k * (b[1] - a[1])];
+  });
+}
+
+function fillTcb(c: CurveState): CurveState["tcb"] {
+  const n = c.points.length;
+  const f = (a: readonly number[], d: number) => Array.from({ length: n }, (_, i) => a[i] ?? d);
+  return { t: f(c.tcb.t, c.tension), c: f(c.tcb.c, 0), b: f(c.tcb.b, 0) };
+}
+
+/** Equally spaced position constraints f(0), f(1/n), …, f(1): the lab's default rows. */
+export function defaultLabRows(count: number): LabConstraint[] {
+  return Array.from({ length: count }, (_, i) => ({ u: count === 1 ? 0 : i / (count - 1), derivative: 0 }));
+}
+
+/** A degree for a piecewise Bézier of n points: the first of 3, 2, 4, 5, 6, 1 that gives whole segments. */
+function fittingDegree(n: number, current: number): number {
+  if (n >= 2 && (n - 1) % current === 0) return current;
+  for (const d of [3, 2, 4, 5, 6]) if (n - 1 >= d && (n - 1) % d === 0) return d;
+  return 1;
+}
+
+/**
+ * Switches a curve to another family and fills in what the family needs and the old one
+ * did not have: tangents for Hermite, per-vertex T/C/B for Kochanek–Bartels, a degree that
+ * fits the point count for piecewise Bézier, an order no larger than the point count for
+ * B-splines, one constraint row per control (at most LIMITS.labRows) for the lab.
+ */
+export function setFamily(scene: Scene, ci: number, family: Family): Scene {
+  return withCurve(scene, ci, (c) => {
+    if (c.family === family) return c;
+    const n = c.points.length;
+    const next: CurveState = { ...c, family };
+    switch (family) {
+      case "hermite":
+        next.tangents = fillTangents(c.points, c.tangents);
+        break;
+      case "kochanekBartels":
+        next.tcb = fillTcb(c);
+        break;
+      case "bezierSpline":
+        next.degree = fittingDegree(n, c.degree);
+        break;
+      case "bspline":
+        next.order = clamp(c.order, 1, Math.max(1, n));
+        if (c.bsplineEnds === "custom" && c.knots.length !== n + next.order) next.bsplineEnds = "restricted";
+        break;
+      case "constraints": {
+        const m = clamp(n, 2, LIMITS.labRows);
+        const points = c.points.slice(0, m);
+        while (points.length < m) points.push([points[0]![0] + points.length, points[0]![1]]);
+        next.points = points;
+        if (c.constraints.length !== m) next.constraints = defaultLabRows(m);
+        break;
+      }
+      default:
+        break;
+    }
+    return next;
+  });
+}
+
+/** The index in a custom knot vector that goes with control point i (the middle of its support). */
+function knotIndexFor(c: CurveState, i: number): number {
+  return clamp(i + Math.floor(c.order / 2), 1, c.knots.length - 1);
+}
+
+/**
+ * Inserts a control point at index `index` (0 … n), at position p. Per-point data (Hermite
+ * tangents, T/C/B, a custom knot vector) grows with it. `tangent` sets the new point's
+ * Hermite tangent (e.g. the curve's derivative where the user clicked). The constraint lab's
+ * controls are fixed by its rows, so it refuses (see `setLabDegree`).
+ */
+export function insertPoint(scene: Scene, ci: number, index: number, p: readonly number[], tangent?: readonly number[]): Scene {
+  const c = scene.curves[ci];
+  if (!c || c.family === "constraints" || c.points.length >= LIMITS.points) return scene;
+  const i = clamp(Math.round(index), 0, c.points.length);
+  const points = c.points.slice();
+  points.splice(i, 0, clampCoord(p));
+  const next: CurveState = { ...c, points };
+  if (c.family === "hermite" || c.tangents.length > 0) {
+    const t = fillTangents(c.points, c.tangents);
+    const a = c.points[Math.max(0, i - 1)]!, b = c.points[Math.min(c.points.length - 1, i)]!;
+    t.splice(i, 0, tangent ? clampCoord(tangent) : [(b[0] - a[0]) / 2 || 1, (b[1] - a[1]) / 2]);
+    next.tangents = t;
+  }
+  if (c.tcb.t.length || c.tcb.c.length || c.tcb.b.length) {
+    const tcb = fillTcb(c);
+    tcb.t.splice(i, 0, c.tension);
+    tcb.c.splice(i, 0, 0);
+    tcb.b.splice(i, 0, 0);
+    next.tcb = tcb;
+  }
+  if (c.family === "bspline" && c.bsplineEnds === "custom" && c.knots.length > 1) {
+    const knots = c.knots.slice();
+    const j = knotIndexFor(c, i);
+    knots.splice(j, 0, 0.5 * (knots[j - 1]! + knots[j]!));
+    next.knots = knots;
+  }
+  return withCurve(scene, ci, () => next);
+}
+
+/**
+ * Removes control point `index`. A piecewise Bézier loses a whole segment's worth of points
+ * (its `degree` points: an inner point takes its segment's other inner points and end with
+ * it), so that the curve keeps degree·m + 1 points. Refused below two points and in the lab.
+ */
+export function deletePoint(scene: Scene, ci: number, index: number): Scene {
+  const c = scene.curves[ci];
+  if (!c || c.family === "constraints" || index < 0 || index >= c.points.length || c.points.length <= 2) return scene;
+  let from = index, count = 1;
+  if (c.family === "bezierSpline" && c.degree > 1 && (c.points.length - 1) % c.degree === 0) {
+    const d = c.degree, segs = (c.points.length - 1) / d;
+    if (segs <= 1) return scene;
+    const k = Math.min(Math.floor(index / d), segs - 1);
+    if (index % d === 0 && index > 0) from = index - d + 1; // a joint: merge with the segment before
+    else if (k === segs - 1) from = k * d; // inner point of the last segment: drop its start joint too
+    else from = k * d + 1;
+    count = d;
+  }
+  const cut = <T>(a: readonly T[]): T[] => {
+    const r = a.slice();
+    r.splice(from, count);
+    return r;
+  };
+  const next: CurveState = { ...c, points: cut(c.points) };
+  if (c.tangents.length) next.tangents = cut(c.tangents);
+  if (c.tcb.t.length || c.tcb.c.length || c.tcb.b.length) next.tcb = { t: cut(c.tcb.t), c: cut(c.tcb.c), b: cut(c.tcb.b) };
+  if (c.family === "bspline" && c.bsplineEnds === "custom" && c.knots.length > c.order + 1) {
+    const knots = c.knots.slice();
+    knots.splice(knotIndexFor(c, from), count);
+    next.knots = knots;
+  }
+  if (c.family === "bspline" && next.points.length < c.order) next.order = next.points.length;
+  let s = withCurve(scene, ci, () => next);
+  if (s.selected === ci && s.selectedPoint >= from) {
+    s = { ...s, selectedPoint: Math.min(Math.max(from - 1, 0), next.points.length - 1) };
+  }
+  return s;
+}
+
+/**
+ * Splits segment k of a piecewise Bézier curve at local u (de Casteljau subdivision, §6.1.1):
+ * the shape is unchanged and `degree` new control points appear.
+ */
+export function splitBezierSegment(scene: Scene, ci: number, k: number, u: number): Scene {
+  const c = scene.curves[ci];
+  if (!c || (c.family !== "bezierSpline" && c.family !== "bezier")) return scene;
+  const d = c.family === "bezier" ? c.points.length - 1 : c.degree;
+  if ((c.points.length - 1) % d !== 0 || !(u > 0 && u < 1) || c.points.length + d > LIMITS.points) return scene;
+  const start = k * d;
+  if (k < 0 || start + d >= c.points.length) return scene;
+  const { left, right } = splitBezier(c.points.slice(start, start + d + 1), u);
+  const points = [...c.points.slice(0, start), ...left.map(vec), ...right.slice(1).map(vec), ...c.points.slice(start + d + 1)];
+  return withCurve(scene, ci, (cc) => ({ ...cc, family: "bezierSpline", degree: d, points }));
+}
+
+/** Raises a single Bézier segment's degree by one without changing its shape. */
+export function elevate(scene: Scene, ci: number): Scene {
+  return withCurve(scene, ci, (c) => {
+    if (c.family !== "bezier" || c.points.length >= LIMITS.degree + 1) return c;
+    return { ...c, points: elevateBezier(c.points).map(vec) };
+  });
+}
+
+/** True when the curve's knot vector may be edited directly (not the 'extra' and 'closed' ways, whose knots follow from the points). */
+export function knotsEditable(c: CurveState): boolean {
+  return c.family === "bspline" && (c.bsplineEnds === "restricted" || c.bsplineEnds === "clamped" || c.bsplineEnds === "custom");
+}
+
+/** Moves knot k to `value`, kept between its neighbours; the knot vector becomes 'custom'. */
+export function setKnot(scene: Scene, ci: number, k: number, value: number): Scene {
+  return withCurve(scene, ci, (c) => {
+    if (!knotsEditable(c) || !Number.isFinite(value)) return c;
+    const knots = bsplineKnots(c);
+    if (k < 0 || k >= knots.length) return c;
+    const lo = k > 0 ? knots[k - 1]! : -LIMITS.coordinate, hi = k + 1 < knots.length ? knots[k + 1]! : LIMITS.coordinate;
+    knots[k] = clamp(value, lo, hi);
+    return { ...c, bsplineEnds: "custom" as BSplineEnds, knots };
+  });
+}
+
+/**
+ * Inserts the knot t by Boehm's algorithm: one more control point, the same curve (§6.2's
+ * knots carry no shape of their own until they are moved). Refused outside the domain or
+ * when t would exceed multiplicity = order.
+ */
+export function insertKnotAt(scene: Scene, ci: number, t: number): Scene {
+  return withCurve(scene, ci, (c) => {
+    if (!knotsEditable(c) || c.points.length >= LIMITS.points) return c;
+    try {
+      const r = boehmInsert(c.points, { order: c.order, knots: bsplineKnots(c) }, t);
+      return { ...c, points: r.points.map(vec), knots: r.knots, bsplineEnds: "custom" as BSplineEnds };
+    } catch {
+      return c;
+    }
+  });
+}
+
+/**
+ * Removes knot k together with one control point (the one whose support is centred there),
+ * so the counts still match (knots = points + order). Unlike insertion this changes the shape.
+ */
+export function removeKnot(scene: Scene, ci: number, k: number): Scene {
+  return withCurve(scene, ci, (c) => {
+    if (!knotsEditable(c) || c.points.length <= Math.max(2, c.order)) return c;
+    const knots = bsplineKnots(c);
+    if (k < 0 || k >= knots.length) return c;
+    knots.splice(k, 1);
+    const pi = clamp(k - Math.floor(c.order / 2), 0, c.points.length - 1);
+    const points = c.points.slice();
+    points.splice(pi, 1);
+    return { ...c, points, knots, bsplineEnds: "custom" as BSplineEnds };
+  });
+}
+
+/** The knot-line presets: uniform (§6.3 way 1), clamped (repeated end knots), closed (way 3). */
+export function setKnotPreset(scene: Scene, ci: number, preset: "uniform" | "clamped" | "closed"): Scene {
+  const ends: BSplineEnds = preset === "uniform" ? "restricted" : preset;
+  return updateCurve(scene, ci, { bsplineEnds: ends, knots: [] });
+}
+
+/** Changes one row of the constraint lab. `mix: null` removes a combination. */
+export function setLabRow(scene: Scene, ci: number, row: number, patch: { u?: number; derivative?: number; mix?: number[] | null }): Scene {
+  return withCurve(scene, ci, (c) => {
+    const r = c.constraints[row];
+    if (!r) return c;
+    const next: LabConstraint = { u: r.u, derivative: r.derivative, ...(r.mix ? { mix: r.mix.slice() } : {}) };
+    if (patch.u !== undefined && Number.isFinite(patch.u)) next.u = clamp(patch.u, -10, 10);
+    if (patch.derivative !== undefined) next.derivative = clamp(Math.round(patch.derivative), 0, c.constraints.length - 1);
+    if (patch.mix === null) delete next.mix;
+    else if (patch.mix) {
+      const m = c.constraints.length;
+      next.mix = Array.from({ length: m }, (_, j) => (Number.isFinite(patch.mix![j]) ? patch.mix![j]! : 0));
+    }
+    const constraints = c.constraints.slice();
+    constraints[row] = next;
+    return { ...c, constraints };
+  });
+}
+
+/**
+ * Sets the lab's polynomial degree: degree + 1 rows and controls. New rows are positions at
+ * u = 1 (which a student then changes), new controls continue the last two; combinations are
+ * resized with zeros.
+ */
+export function setLabDegree(scene: Scene, ci: number, degree: number): Scene {
+  return withCurve(scene, ci, (c) => {
+    if (c.family !== "constraints") return c;
+    const m = clamp(Math.round(degree) + 1, 2, LIMITS.labRows);
+    if (m === c.constraints.length && m === c.points.length) return c;
+    const points = c.points.slice(0, m);
+    while (points.length < m) {
+      const a = points[points.length - 2] ?? [0, 0], b = points[points.length - 1] ?? [1, 0];
+      points.push([2 * b[0] - a[0], 2 * b[1] - a[1]]);
+    }
+    const rows = c.constraints.slice(0, m).map((r) => ({
+      u: r.u,
+      derivative: Math.min(r.derivative, m - 1),
+      ...(r.mix ? { mix: Array.from({ length: m }, (_, j) => r.mix![j] ?? 0) } : {}),
+    }));
+    while (rows.length < m) rows.push({ u: 1, derivative: 0 });
+    return { ...c, points, constraints: rows };
+  });
+}
+
+/** Adds a curve (a copy of the selected one's points under `family`) and selects it. */
+export function addCurve(scene: Scene, family: Family = "catmullRom"): Scene {
+  if (scene.curves.length >= LIMITS.curves) return scene;
+  const src = scene.curves[scene.selected];
+  const points: Vec[] = src
+    ? src.points.slice(0, 64).map((p) => [p[0], p[1] - 1] as Vec)
+    : [[1, 1], [3, 4], [6, 2], [9, 4]];
+  let s: Scene = { ...scene, curves: [...scene.curves, makeCurveState("polyline", points)], selected: scene.curves.length, selectedPoint: -1 };
+  s = setFamily(s, s.curves.length - 1, family);
+  return s;
+}
+
+/** Removes curve ci (refused for the last curve). */
+export function removeCurve(scene: Scene, ci: number): Scene {
+  if (scene.curves.length <= 1 || !scene.curves[ci]) return scene;
+  const curves = scene.curves.filter((_, i) => i !== ci);
+  const selected = clamp(scene.selected > ci ? scene.selected - 1 : scene.selected, 0, curves.length - 1);
+  return { ...scene, curves, selected, selectedPoint: -1 };
+}
+
+/** Selects a curve and optionally one of its points (−1: none). */
+export function select(scene: Scene, ci: number, pi = -1): Scene {
+  if (!scene.curves[ci]) return scene;
+  const p = pi >= 0 && pi < scene.curves[ci]!.points.length ? pi : -1;
+  if (scene.selected === ci && scene.selectedPoint === p) return scene;
+  return { ...scene, selected: ci, selectedPoint: p };
+}
+
+/** Sets the parameter slider, a fraction of the selected curve's domain. */
+export function setT(scene: Scene, t: number): Scene {
+  const v = Number.isFinite(t) ? clamp(t, 0, 1) : scene.t;
+  return v === scene.t ? scene : { ...scene, t: v };
+}
+
+/** Sets the view, with the zoom kept within LIMITS. */
+export function setView(scene: Scene, view: View): Scene {
+  const m = LIMITS.coordinate;
+  if (![view.x, view.y, view.zoom].every(Number.isFinite)) return scene;
+  return { ...scene, view: { x: clamp(view.x, -m, m), y: clamp(view.y, -m, m), zoom: clamp(view.zoom, LIMITS.zoomMin, LIMITS.zoomMax) } };
+}
+
+/** Turns one of the overlays (polygon, construction, ticks, comb, continuity, tangent) on or off. */
+export function setShow(scene: Scene, key: keyof ShowFlags, on: boolean): Scene {
+  return scene.show[key] === on ? scene : { ...scene, show: { ...scene.show, [key]: on } };
+}
+
+/** The view that shows every point of every visible curve with a margin, for a canvas of w × h CSS pixels. */
+export function fitView(scene: Scene, w: number, h: number, extra: readonly Vec[] = []): View {
+  let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+  const add = (p: readonly number[]) => {
+    x0 = Math.min(x0, p[0]!); x1 = Math.max(x1, p[0]!);
+    y0 = Math.min(y0, p[1]!); y1 = Math.max(y1, p[1]!);
+  };
+  for (const c of scene.curves) if (c.visible) c.points.forEach(add);
+  extra.forEach(add);
+  if (!(x1 >= x0)) return { ...SCENE_VIEW };
+  const margin = 48;
+  const zx = (w - 2 * margin) / Math.max(x1 - x0, 1e-6), zy = (h - 2 * margin) / Math.max(y1 - y0, 1e-6);
+  const zoom = clamp(Math.min(zx, zy, 400), LIMITS.zoomMin, LIMITS.zoomMax);
+  return { x: (x0 + x1) / 2, y: (y0 + y1) / 2, zoom };
+}
+
+const SCENE_VIEW: View = { x: 5, y: 3, zoom: 60 };
+
+/** Where a new point goes when inserted after point i: halfway to the next, or one step beyond the last. */
+export function pointAfter(c: CurveState, i: number): Vec {
+  const n = c.points.length;
+  const a = c.points[clamp(i, 0, n - 1)]!;
+  if (i + 1 < n) return lerp(a, c.points[i + 1]!, 0.5);
+  const b = c.points[Math.max(0, n - 2)]!;
+  return n >= 2 ? [2 * a[0] - b[0], 2 * a[1] - b[1]] : [a[0] + 1, a[1]];
+}
+
