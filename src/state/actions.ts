@@ -409,15 +409,13 @@ export function setShow(scene: Scene, key: keyof ShowFlags, on: boolean): Scene 
   return scene.show[key] === on ? scene : { ...scene, show: { ...scene.show, [key]: on } };
 }
 
-/** The view that shows every point of every visible curve with a margin, for a canvas of w × h CSS pixels. */
-export function fitView(scene: Scene, w: number, h: number, extra: readonly Vec[] = []): View {
+/** The view that shows `points` (world units) with a margin, for a canvas of w × h CSS pixels. */
+export function fitView(points: readonly (readonly number[])[], w: number, h: number): View {
   let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
-  const add = (p: readonly number[]) => {
+  for (const p of points) {
     x0 = Math.min(x0, p[0]!); x1 = Math.max(x1, p[0]!);
     y0 = Math.min(y0, p[1]!); y1 = Math.max(y1, p[1]!);
-  };
-  for (const c of scene.curves) if (c.visible) c.points.forEach(add);
-  extra.forEach(add);
+  }
   if (!(x1 >= x0)) return { ...SCENE_VIEW };
   const margin = 48;
   const zx = (w - 2 * margin) / Math.max(x1 - x0, 1e-6), zy = (h - 2 * margin) / Math.max(y1 - y0, 1e-6);

@@ -226,9 +226,8 @@ describe("scene edits", () => {
     expect(setView(s, { x: 0, y: 0, zoom: 1e9 }).view.zoom).toBe(LIMITS.zoomMax);
   });
 
-  it("fitView frames every point of the visible curves", () => {
-    const s = one(makeCurveState("polyline", pts()));
-    const v = fitView(s, 800, 600);
+  it("fitView frames every point with a 48 px margin", () => {
+    const v = fitView(pts(), 800, 600);
     for (const [x, y] of pts()) {
       const sx = 400 + (x - v.x) * v.zoom, sy = 300 - (y - v.y) * v.zoom;
       expect(sx).toBeGreaterThanOrEqual(47.9);

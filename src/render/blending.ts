@@ -1,0 +1,379 @@
+/**
+ * The blending-function plot (§3.4, Figures 8–11): every input's blending function over the
+ * curve's domain, their sum (partition of unity where it holds), the knots, and a cursor.
+ *
+ * The functions are read from the same per-segment basis matrices the evaluator uses
+ * (column i of segment s's matrix is the polynomial that multiplies control window[i]),
+ * sampled at about three pixels per sample, so the cost follows the plot's width and not the
+ * number of control points. Families without per-segment windows (the global natural
+ * spline, the natural chain) are sampled through `curve.weights(t)`. For B-splines the plot
+ * can extend over the whole knot range, as the tutorial's figures do, with the functions
+ * outside the domain from the library's Cox–de Boor `bsplineBasis`.
+ */
+import { bsplineBasis } from "../lib/index.js";
+import type { PolyCurve } from "../lib/polynomial.js";
+import type { Palette } from "./palette.js";
+
+export interface BlendingData {
+  /** Plotted parameter range. */
+  readonly x0: number;
+  readonly x1: number;
+  readonly domain: readonly [number, number];
+  /** input → runs of [t0, y0, t1, y1, …]. */
+  readonly runs: ReadonlyMap<number, readonly Float64Array[]>;
+  /** The sum of all functions, as runs. */
+  readonly sum: readonly Float64Array[];
+  readonly yMin: number;
+  readonly yMax: number;
+  /** Knots to mark (B-splines), else null. */
+  readonly knots: readonly number[] | null;
+  readonly joints: readonly number[];
+  /** True when values beyond the y range were clipped. */
+  readonly clipped: boolean;
+}
+
+export interface BSplineExtent {
+  /** The knot vector the curve is built on (phantom points and wrapped points included). */
+  readonly knots: readonly number[];
+  readonly order: number;
+  /** Which input basis function i belongs to (closed curves wrap: i mod n). */
+  readonly inputOf: (i: number) => number;
+}
+
+const Y_LIMIT = 4;
+
+class RunBuilder {
+  readonly runs = new Map<number, number[][]>();
+  readonly sum: number[][] = [];
+  lo = 0;
+  hi = 1;
+
+  push(input: number, t: number, y: number, newRun: boolean): void {
+    let list = this.runs.get(input);
+    if (!list) this.runs.set(input, (list = []));
+    const last = list[list.length - 1];
+    if (!last || newRun) list.push([t, y]);
+    else last.push(t, y);
+    if (y < this.lo) this.lo = y;
+    if (y > this.hi) this.hi = y;
+  }
+
+  /** Whether input's last run ends at t (so a segment starting at t continues it). */
+  endsAt(input: number, t: number): boolean {
+    const list = this.runs.get(input);
+    const last = list?.[list.length - 1];
+    return last !== undefined && last[last.length - 2] === t;
+  }
+
+  pushSum(t: number, y: number): void {
+    if (this.sum.length === 0) this.sum.push([]);
+    this.sum[0]!.push(t, y);
+  }
+}
+
+/** Samples of the blending functions for a plot `pixels` CSS pixels wide. */
+export function blendingData(curve: PolyCurve, pixels: number, extent: BSplineExtent | null = null): BlendingData {
+  const [d0, d1] = curve.domain;
+  const knots = extent?.knots ?? null;
+  const x0 = knots ? Math.min(knots[0]!, d0) : d0;
+  const x1 = knots ? Math.max(knots[knots.length - 1]!, d1) : d1;
+  const perUnit = Math.max(1, pixels) / Math.max(x1 - x0, 1e-12);
+  const samplesFor = (w: number) => Math.min(48, Math.max(curve.degree <= 1 ? 1 : 4, Math.ceil((w * perUnit) / 3)));
+  const rb = new RunBuilder();
+
+  const extended = (a: number, b: number) => {
+    // A stretch outside the domain: the functions whose support meets it, by Cox–de Boor.
+    if (!extent || !(b > a)) return;
+    const { knots: k, order: d } = extent;
+    const m = k.length - d; // number of basis functions
+    for (let j = 0; j + 1 < k.length; j++) {
+      const s0 = Math.max(a, k[j]!), s1 = Math.min(b, k[j + 1]!);
+      if (!(s1 > s0)) continue;
+      const K = samplesFor(s1 - s0);
+      const first = Math.max(0, j - d + 1), last = Math.min(m - 1, j);
+      for (let q = 0; q <= K; q++) {
+        const t = s0 + ((s1 - s0) * q) / K;
+        // Inside the half-open span, except the closing sample, which is the left limit.
+        const te = q === K ? t - 1e-12 * Math.max(1, Math.abs(t)) : t;
+        let sum = 0;
+        for (let i = first; i <= last; i++) {
+          const y = bsplineBasis(k, d, i, te);
+          sum += y;
+          const input = extent.inputOf(i);
+          rb.push(input, t, y, q === 0 && !rb.endsAt(input, t));
+        }
+        rb.pushSum(t, sum);
+      }
+    }
+  };
+
+  extended(x0, d0);
+  const b = curve.breaks;
+  const windowed = curve.pieces.every((p) => p.window !== undefined);
+  if (windowed) {
+    for (let s = 0; s < curve.segments; s++) {
+      const p = curve.pieces[s]!;
+      const t0 = b[s]!, t1 = b[s + 1]!;
+      const K = samplesFor(t1 - t0);
+      const rows = p.basis.length, cols = p.window!.length;
+      const cont = p.window!.map((input) => rb.endsAt(input, t0));
+      for (let q = 0; q <= K; q++) {
+        const u = q / K, t = t0 + (t1 - t0) * u;
+        let sum = 0;
+        for (let i = 0; i < cols; i++) {
+          let v = 0;
+          for (let r = rows - 1; r >= 0; r--) v = v * u + p.basis[r]![i]!;
+          v *= p.scale ? p.scale[i]! : 1;
+          sum += v;
+          rb.push(p.window![i]!, t, v, q === 0 && !cont[i]);
+        }
+        rb.pushSum(t, sum);
+      }
+    }
+  } else {
+    const N = Math.max(16, Math.ceil(pixels / 2));
+    for (let q = 0; q <= N; q++) {
+      const t = d0 + ((d1 - d0) * q) / N;
+      const w = curve.weights(t);
+      let sum = 0;
+      for (let j = 0; j < w.length; j++) {
+        sum += w[j]!;
+        rb.push(j, t, w[j]!, q === 0);
+      }
+      rb.pushSum(t, sum);
+    }
+  }
+  extended(d1, x1);
+
+  const runs = new Map<number, Float64Array[]>();
+  for (const [k, list] of rb.runs) runs.set(k, list.map((r) => Float64Array.from(r)));
+  const clipped = rb.lo < -Y_LIMIT || rb.hi > Y_LIMIT + 1;
+  return {
+    x0,
+    x1,
+    domain: [d0, d1],
+    runs,
+    sum: rb.sum.map((r) => Float64Array.from(r)),
+    yMin: Math.max(rb.lo, -Y_LIMIT),
+    yMax: Math.min(rb.hi, Y_LIMIT + 1),
+    knots,
+    joints: curve.joints,
+    clipped,
+  };
+}
+
+/** The plot's size and margins, in CSS pixels. */
+export interface PlotLayout {
+  readonly width: number;
+  readonly height: number;
+  readonly dpr: number;
+  readonly left: number;
+  readonly right: number;
+  readonly top: number;
+  readonly bottom: number;
+}
+
+export const plotX = (l: PlotLayout, d: BlendingData, t: number): number => l.left + ((t - d.x0) / Math.max(d.x1 - d.x0, 1e-12)) * (l.width - l.left - l.right);
+export const plotT = (l: PlotLayout, d: BlendingData, x: number): number => d.x0 + ((x - l.left) / Math.max(l.width - l.left - l.right, 1)) * (d.x1 - d.x0);
+function span(d: BlendingData): [number, number] {
+  const pad = 0.08 * (d.yMax - d.yMin);
+  return [d.yMin - pad, d.yMax + pad];
+}
+export const plotY = (l: PlotLayout, d: BlendingData, y: number): number => {
+  const [lo, hi] = span(d);
+  return l.top + (1 - (y - lo) / (hi - lo)) * (l.height - l.top - l.bottom);
+};
+export const plotValue = (l: PlotLayout, d: BlendingData, py: number): number => {
+  const [lo, hi] = span(d);
+  return lo + (1 - (py - l.top) / Math.max(l.height - l.top - l.bottom, 1)) * (hi - lo);
+};
+
+export interface InputStyle {
+  readonly color: string;
+  /** Dashed for vector inputs (Hermite tangents), grey for phantom points. */
+  readonly dash: readonly number[] | null;
+}
+
+function tracePath(ctx: CanvasRenderingContext2D, l: PlotLayout, d: BlendingData, runs: readonly Float64Array[]): void {
+  const [lo, hi] = span(d);
+  const ky = (l.height - l.top - l.bottom) / (hi - lo);
+  const kx = (l.width - l.left - l.right) / Math.max(d.x1 - d.x0, 1e-12);
+  for (const r of runs) {
+    for (let i = 0; i < r.length; i += 2) {
+      const x = l.left + (r[i]! - d.x0) * kx;
+      const y = l.top + (hi - Math.min(Math.max(r[i + 1]!, lo), hi)) * ky;
+      if (i === 0) ctx.moveTo(x, y);
+      else ctx.lineTo(x, y);
+    }
+  }
+}
+
+const fmt = (x: number) => String(Number(x.toPrecision(2))).replace("-", "−");
+
+/** The static part: axes, domain, knots, every function (batched by style), and the sum. */
+export function drawBlendingBase(ctx: CanvasRenderingContext2D, l: PlotLayout, d: BlendingData, styleOf: (input: number) => InputStyle, pal: Palette): void {
+  ctx.setTransform(l.dpr, 0, 0, l.dpr, 0, 0);
+  ctx.clearRect(0, 0, l.width, l.height);
+  ctx.fillStyle = pal.background;
+  ctx.fillRect(0, 0, l.width, l.height);
+  const xa = l.left, xb = l.width - l.right, yt = l.top, yb = l.height - l.bottom;
+  // The domain, where the curve lives (and, for B-splines, where the functions can sum to 1).
+  if (d.domain[0] > d.x0 || d.domain[1] < d.x1) {
+    ctx.fillStyle = pal.grid;
+    ctx.fillRect(plotX(l, d, d.domain[0]), yt, plotX(l, d, d.domain[1]) - plotX(l, d, d.domain[0]), yb - yt);
+  }
+  ctx.lineWidth = 1;
+  ctx.strokeStyle = pal.gridMajor;
+  ctx.beginPath();
+  for (const y of [0, 1]) {
+    const py = Math.round(plotY(l, d, y)) + 0.5;
+    ctx.moveTo(xa, py);
+    ctx.lineTo(xb, py);
+  }
+  ctx.stroke();
+  ctx.fillStyle = pal.muted;
+  ctx.font = `11px ${pal.font}`;
+  ctx.textAlign = "right";
+  ctx.textBaseline = "middle";
+  for (const y of [0, 1]) ctx.fillText(String(y), xa - 5, plotY(l, d, y));
+  const short = (x: number) => String(Number(x.toFixed(Math.abs(x) < 10 ? 2 : 0))).replace("-", "−");
+  if (d.yMin < -0.05) ctx.fillText(short(d.yMin), xa - 5, plotY(l, d, d.yMin));
+  if (d.yMax > 1.05) ctx.fillText(short(d.yMax), xa - 5, plotY(l, d, d.yMax));
+
+  // Knots (with multiplicities) or joints, as ticks under the axis.
+  const marks: [number, number][] = [];
+  for (const k of d.knots ?? d.joints) {
+    const last = marks[marks.length - 1];
+    if (last && last[0] === k) last[1]++;
+    else marks.push([k, 1]);
+  }
+  ctx.strokeStyle = pal.axis;
+  ctx.beginPath();
+  for (const [k] of marks) {
+    const px = Math.round(plotX(l, d, k)) + 0.5;
+    ctx.moveTo(px, yt);
+    ctx.lineTo(px, yb + 4);
+  }
+  ctx.globalAlpha = 0.35;
+  ctx.stroke();
+  ctx.globalAlpha = 1;
+  ctx.textAlign = "center";
+  ctx.textBaseline = "top";
+  const minGap = 22;
+  let lastX = -Infinity;
+  for (const [k, m] of marks) {
+    const px = plotX(l, d, k);
+    if (px - lastX < minGap) continue;
+    lastX = px;
+    ctx.fillStyle = m > 1 ? pal.accent : pal.muted;
+    ctx.fillText(m > 1 ? `${fmt(k)}×${m}` : fmt(k), px, yb + 5);
+  }
+
+  // The functions, one path per style.
+  const groups = new Map<string, { style: InputStyle; inputs: number[] }>();
+  for (const input of d.runs.keys()) {
+    const s = styleOf(input);
+    const key = `${s.color}|${s.dash?.join(",") ?? ""}`;
+    let g = groups.get(key);
+    if (!g) groups.set(key, (g = { style: s, inputs: [] }));
+    g.inputs.push(input);
+  }
+  ctx.save();
+  ctx.beginPath();
+  ctx.rect(xa, yt - 2, xb - xa, yb - yt + 4);
+  ctx.clip();
+  ctx.lineWidth = 2;
+  ctx.lineJoin = "round";
+  for (const { style, inputs } of groups.values()) {
+    ctx.beginPath();
+    for (const input of inputs) tracePath(ctx, l, d, d.runs.get(input)!);
+    ctx.strokeStyle = style.color;
+    ctx.setLineDash(style.dash ?? []);
+    ctx.stroke();
+  }
+  ctx.setLineDash([5, 4]);
+  ctx.lineWidth = 1.5;
+  ctx.strokeStyle = pal.text;
+  ctx.beginPath();
+  tracePath(ctx, l, d, d.sum);
+  ctx.stroke();
+  ctx.setLineDash([]);
+  ctx.restore();
+}
+
+export interface OverlayState {
+  /** The current parameter (the cursor). */
+  readonly t: number;
+  /** Values at t, [input, value] for the non-zero ones. */
+  readonly values: readonly (readonly [number, number])[];
+  /** Input to draw emphasized, or −1. */
+  readonly highlight: number;
+  /** Parameter under the pointer, or null. */
+  readonly hoverT: number | null;
+}
+
+/** The moving part: the cursor at t with a dot on each function, the highlighted function, the hover line. */
+export function drawBlendingOverlay(ctx: CanvasRenderingContext2D, l: PlotLayout, d: BlendingData, o: OverlayState, styleOf: (input: number) => InputStyle, pal: Palette): void {
+  ctx.setTransform(l.dpr, 0, 0, l.dpr, 0, 0);
+  ctx.clearRect(0, 0, l.width, l.height);
+  const yt = l.top, yb = l.height - l.bottom;
+  if (o.highlight >= 0 && d.runs.has(o.highlight)) {
+    const s = styleOf(o.highlight);
+    ctx.save();
+    ctx.beginPath();
+    ctx.rect(l.left, yt - 2, l.width - l.left - l.right, yb - yt + 4);
+    ctx.clip();
+    ctx.beginPath();
+    tracePath(ctx, l, d, d.runs.get(o.highlight)!);
+    ctx.strokeStyle = pal.background;
+    ctx.lineWidth = 7;
+    ctx.stroke();
+    ctx.strokeStyle = s.color;
+    ctx.lineWidth = 4;
+    ctx.setLineDash(s.dash ?? []);
+    ctx.stroke();
+    ctx.setLineDash([]);
+    ctx.restore();
+  }
+  if (o.hoverT !== null) {
+    const hx = Math.round(plotX(l, d, o.hoverT)) + 0.5;
+    ctx.strokeStyle = pal.muted;
+    ctx.setLineDash([3, 3]);
+    ctx.lineWidth = 1;
+    ctx.beginPath();
+    ctx.moveTo(hx, yt);
+    ctx.lineTo(hx, yb);
+    ctx.stroke();
+    ctx.setLineDash([]);
+  }
+  const cx = plotX(l, d, o.t);
+  ctx.strokeStyle = pal.accent;
+  ctx.lineWidth = 2;
+  ctx.beginPath();
+  ctx.moveTo(cx, yt);
+  ctx.lineTo(cx, yb);
+  ctx.stroke();
+  for (const [input, v] of o.values) {
+    const y = plotY(l, d, Math.min(Math.max(v, d.yMin), d.yMax));
+    ctx.beginPath();
+    ctx.arc(cx, y, input === o.highlight ? 5 : 3.5, 0, 2 * Math.PI);
+    ctx.fillStyle = styleOf(input).color;
+    ctx.fill();
+    ctx.strokeStyle = pal.background;
+    ctx.lineWidth = 1.5;
+    ctx.stroke();
+  }
+}
+
+/** The input whose function passes closest to the plot point (px, py), within `reach` pixels, or −1. */
+export function nearestFunction(l: PlotLayout, d: BlendingData, values: readonly (readonly [number, number])[], py: number, reach = 14): number {
+  let best = -1, bestD = reach;
+  for (const [input, v] of values) {
+    const dist = Math.abs(plotY(l, d, v) - py);
+    if (dist < bestD) {
+      bestD = dist;
+      best = input;
+    }
+  }
+  return best;
+}

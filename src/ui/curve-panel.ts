@@ -1,0 +1,208 @@
+/**
+ * The selected curve's settings: the "Curve type" picker offering every family of the
+ * library, and that family's own settings, each a labelled control. An edit that makes the
+ * curve unbuildable is kept (and undoable); the library's message appears here while the
+ * last valid curve stays on screen.
+ */
+import { elevate, removeCurve, setFamily, setTcb, updateCurve } from "../state/actions.js";
+import { FAMILIES, FAMILY_LABELS, LIMITS, type BSplineEnds, type CurveState, type Family, type NaturalEnds, type Scene, type Spacing, type TangentEnds } from "../state/scene.js";
+import { curveColor } from "../render/palette.js";
+import type { LabContext } from "./context.js";
+import { choice, panel, slider, toggle } from "./controls.js";
+import { h, num, setText } from "./dom.js";
+
+const TANGENT_ENDS: [TangentEnds, string][] = [
+  ["none", "None (as in the tutorial)"],
+  ["natural", "Natural (f″ = 0 at the ends)"],
+  ["closed", "Closed"],
+];
+const BSPLINE_ENDS: [BSplineEnds, string][] = [
+  ["restricted", "Restricted range (§6.3 way 1)"],
+  ["extra", "Extra knots and points (way 2)"],
+  ["closed", "Closed (way 3)"],
+  ["clamped", "Repeated end knots (clamped)"],
+];
+const NATURAL_ENDS: [NaturalEnds, string][] = [
+  ["natural", "Natural (f″ = 0)"],
+  ["not-a-knot", "Not-a-knot"],
+  ["closed", "Closed (periodic)"],
+];
+const SPACING: [Spacing, string][] = [
+  ["uniform", "Uniform"],
+  ["centripetal", "Centripetal (|Δp|^½)"],
+  ["chordal", "Chordal (|Δp|)"],
+];
+
+const HINTS: Partial<Record<Family, string>> = {
+  polyline: "Each piece is f(u) = (1 − u)p₀ + u p₁; neighbours share their end points (§4.2), so a point moves at most two pieces.",
+  midpointChain: "Each piece is fixed by its start and its midpoint; its end is copied into the next piece's start (§4.2's dependency scheme), so moving a point moves every later piece.",
+  hermite: "Drag the handle tips: each tip is p + f′ at its point (§5.2).",
+  naturalChain: "Drag the two handles at the first point: f′(0) and f″(0). Every later segment inherits f, f′, f″ from the one before (§5.1).",
+  naturalSpline: "The global C2 interpolating cubic: every point moves the whole curve.",
+  constraints: "Edit the rows in the constraint lab: what each control means.",
+  bezier: "One segment of degree n = points − 1 (§6.1).",
+};
+
+export class CurvePanel {
+  readonly el: HTMLElement;
+  readonly #app: LabContext;
+  readonly #body: HTMLElement;
+  readonly #heading: HTMLElement;
+  readonly #error: HTMLElement;
+  #sig = "";
+  #sync: ((c: CurveState, s: Scene) => void)[] = [];
+  #seq = 0;
+
+  constructor(app: LabContext) {
+    this.#app = app;
+    const p = panel("Curve", "cl-curve-panel");
+    this.el = p.el;
+    this.#body = p.body;
+    this.#heading = p.heading;
+    this.#error = h("div", { class: "cl-error", role: "alert" });
+  }
+
+  update(scene: Scene): void {
+    const ci = scene.selected;
+    const c = scene.curves[ci];
+    if (!c) return;
+    const sig = `${ci}|${c.family}|${c.points.length}|${c.bsplineEnds === "custom"}|${scene.curves.length}|${c.family === "kochanekBartels" ? scene.selectedPoint : ""}|${this.#app.readonly}`;
+    if (sig !== this.#sig) {
+      this.#sig = sig;
+      this.#build(scene, ci, c);
+    }
+    for (const f of this.#sync) f(c, scene);
+    setText(this.#heading, `Curve ${ci + 1}`);
+    const e = this.#app.store.entries()[ci];
+    const msg = e && !e.built.ok ? e.built.error : "";
+    setText(this.#error, msg ? `${msg}.${e?.good ? " The last valid curve is still shown." : ""}` : "");
+    this.#error.hidden = !msg;
+  }
+
+  #build(scene: Scene, ci: number, c: CurveState): void {
+    const app = this.#app;
+    const store = app.store;
+    const key = (name: string) => `set:${ci}:${name}:${this.#seq}`;
+    const edit = (patch: Partial<CurveState>, name: string) => store.commit(updateCurve(store.scene, ci, patch), { key: key(name) });
+    const done = () => {
+      this.#seq++;
+      store.seal();
+    };
+    this.#sync = [];
+    const rows: (HTMLElement | null)[] = [];
+    const type = choice<Family>("Curve type", FAMILIES.map((f) => [f, FAMILY_LABELS[f]] as const), c.family, (f) => {
+      store.commit(setFamily(store.scene, ci, f));
+    });
+    type.select.disabled = app.readonly;
+    this.#sync.push((cc) => type.set(cc.family));
+    rows.push(type.el);
+
+    const s = (label: string, field: "tension" | "alpha", min: number, max: number, step: number, hint?: string) => {
+      const sl = slider(label, { min, max, step, value: c[field], onInput: (v) => edit({ [field]: v }, field), onDone: done, ...(hint ? { hint } : {}) });
+      sl.input.disabled = app.readonly;
+      this.#sync.push((cc) => sl.set(cc[field]));
+      return sl.el;
+    };
+    const ends = () => {
+      const ch = choice<TangentEnds>("Ends", TANGENT_ENDS, c.ends, (v) => store.commit(updateCurve(store.scene, ci, { ends: v })));
+      this.#sync.push((cc) => ch.set(cc.ends));
+      return ch.el;
+    };
+
+    switch (c.family) {
+      case "cardinal":
+        rows.push(s("Tension", "tension", -1, 1, 0.05, "Tangents are s(pᵢ₊₁ − pᵢ₋₁) with s = (1 − tension)/2; 0 is Catmull-Rom."), ends());
+        break;
+      case "catmullRom": {
+        rows.push(s("Alpha", "alpha", 0, 1, 0.05, "Knot spacing |Δp|^α: 0 uniform, ½ centripetal, 1 chordal."), ends());
+        break;
+      }
+      case "kochanekBartels": {
+        const pi = scene.selectedPoint >= 0 ? scene.selectedPoint : 0;
+        const note = h("p", { class: "cl-hint" }, `For point ${pi + 1}${scene.selectedPoint < 0 ? " (select a point to change another)" : ""}. The end points of an open curve ignore theirs.`);
+        const tcb = (label: string, k: "t" | "c" | "b") => {
+          const value = () => c.tcb[k][pi] ?? (k === "t" ? c.tension : 0);
+          const sl = slider(label, {
+            min: -1,
+            max: 1,
+            step: 0.05,
+            value: value(),
+            onInput: (v) => store.commit(setTcb(store.scene, ci, pi, k, v), { key: key(`tcb${k}${pi}`) }),
+            onDone: done,
+          });
+          sl.input.disabled = app.readonly;
+          this.#sync.push((cc) => sl.set(cc.tcb[k][pi] ?? (k === "t" ? cc.tension : 0)));
+          return sl.el;
+        };
+        rows.push(note, tcb("Tension", "t"), tcb("Continuity", "c"), tcb("Bias", "b"), ends());
+        break;
+      }
+      case "bezier": {
+        const out = h("output", { class: "cl-out" }, String(c.points.length - 1));
+        const btn = h("button", { type: "button", class: "cl-btn", disabled: app.readonly || c.points.length > LIMITS.degree, onclick: () => store.commit(elevate(store.scene, ci)) }, "Elevate degree");
+        rows.push(h("div", { class: "cl-field" }, h("span", { class: "cl-label" }, "Bézier degree"), out, btn));
+        break;
+      }
+      case "bezierSpline": {
+        const ch = choice("Bézier degree", [1, 2, 3, 4, 5, 6].map((d) => [String(d), String(d)] as const), String(c.degree), (v) =>
+          store.commit(updateCurve(store.scene, ci, { degree: Number(v) })),
+        );
+        this.#sync.push((cc) => ch.set(String(cc.degree)));
+        rows.push(ch.el, h("p", { class: "cl-hint" }, "Segment k uses points k·n … (k+1)·n; neighbours share their end point. The count must be n·m + 1."));
+        break;
+      }
+      case "bspline": {
+        const max = Math.min(LIMITS.order, Math.max(1, c.points.length));
+        const orders = Array.from({ length: Math.max(max, c.order) }, (_, i) => [String(i + 1), `${i + 1} (degree ${i})`] as const);
+        const ch = choice("Order", orders, String(c.order), (v) => store.commit(updateCurve(store.scene, ci, { order: Number(v) })));
+        this.#sync.push((cc) => ch.set(String(cc.order)));
+        const opts: [BSplineEnds, string][] = c.bsplineEnds === "custom" ? [...BSPLINE_ENDS, ["custom", "Custom knots (edited below the canvas)"]] : BSPLINE_ENDS;
+        const e = choice<BSplineEnds>("End handling", opts, c.bsplineEnds, (v) => store.commit(updateCurve(store.scene, ci, { bsplineEnds: v, knots: v === "custom" ? c.knots : [] })));
+        this.#sync.push((cc) => e.set(cc.bsplineEnds));
+        rows.push(ch.el, e.el);
+        break;
+      }
+      case "naturalSpline": {
+        const e = choice<NaturalEnds>("Ends", NATURAL_ENDS, c.naturalEnds, (v) => store.commit(updateCurve(store.scene, ci, { naturalEnds: v })));
+        const sp = choice<Spacing>("Spacing", SPACING, c.spacing, (v) => store.commit(updateCurve(store.scene, ci, { spacing: v })));
+        this.#sync.push((cc) => (e.set(cc.naturalEnds), sp.set(cc.spacing)));
+        rows.push(e.el, sp.el);
+        break;
+      }
+      case "naturalChain": {
+        const out = h("p", { class: "cl-hint cl-mono" });
+        this.#sync.push((cc) => setText(out, `f′(0) = (${num(cc.velocity[0])}, ${num(cc.velocity[1])})   f″(0) = (${num(cc.acceleration[0])}, ${num(cc.acceleration[1])})`));
+        rows.push(out);
+        break;
+      }
+      default:
+        break;
+    }
+    const hint = HINTS[c.family];
+    if (hint) rows.push(h("p", { class: "cl-hint" }, hint));
+
+    // Appearance and removal.
+    const colorId = `cl-col-${ci}-${this.#seq}`;
+    const color = h("input", { type: "color", id: colorId, value: toHex(curveColor(app.palette(), ci, c.color)) });
+    color.addEventListener("input", () => edit({ color: color.value }, "color"));
+    color.addEventListener("change", done);
+    const visible = toggle("Show curve", c.visible, (on) => store.commit(updateCurve(store.scene, ci, { visible: on })));
+    this.#sync.push((cc) => {
+      visible.input.checked = cc.visible;
+    });
+    const remove = h("button", { type: "button", class: "cl-btn cl-btn-quiet", disabled: app.readonly || scene.curves.length <= 1, onclick: () => store.commit(removeCurve(store.scene, ci)) }, "Remove curve");
+    rows.push(h("div", { class: "cl-row" }, h("div", { class: "cl-field cl-field-inline" }, h("label", { for: colorId }, "Colour"), color), visible.el, remove));
+    rows.push(this.#error);
+    this.#body.replaceChildren(...rows.filter((r): r is HTMLElement => r !== null));
+  }
+}
+
+/** A CSS colour as #rrggbb for <input type=color> (which accepts nothing else). */
+function toHex(color: string): string {
+  if (/^#[0-9a-f]{6}$/i.test(color)) return color;
+  const m = /^#([0-9a-f])([0-9a-f])([0-9a-f])$/i.exec(color);
+  if (m) return `#${m[1]}${m[1]}${m[2]}${m[2]}${m[3]}${m[3]}`;
+  const rgb = /rgba?\((\d+)[ ,]+(\d+)[ ,]+(\d+)/.exec(color);
+  if (rgb) return `#${[rgb[1], rgb[2], rgb[3]].map((x) => Number(x).toString(16).padStart(2, "0")).join("")}`;
+  return "#2563eb";
+}

@@ -1,0 +1,552 @@
+/**
+ * The curve canvas: draws the scene and turns pointer, wheel and key input into edits.
+ *
+ * Pointer events serve mouse, pen and touch alike: drag a control or a handle tip to move it,
+ * click (press and release without moving) on the curve or its polygon to insert a point,
+ * drag the background to pan, wheel or pinch to zoom. The "compare" editor shows the selected
+ * curve's points under another family beside the main one (§4.2, Figure 3) and edits the
+ * same points.
+ */
+import { sample } from "../lib/index.js";
+import type { PolyCurve } from "../lib/polynomial.js";
+import { movePoints, select, setView } from "../state/actions.js";
+import { insertAt, projectOnEdge, type InsertTarget } from "../state/insert.js";
+import type { CurveState, Scene, Vec } from "../state/scene.js";
+import { FAMILY_LABELS } from "../state/scene.js";
+import { drawComb } from "../render/comb.js";
+import { casteljauLevels, deBoorLevels, drawLevels } from "../render/construction.js";
+import { jointLabels, drawJointLabels } from "../render/continuity.js";
+import { drawArrow, drawCurve, drawPoints, drawPolyline, drawRing, drawSegments } from "../render/curves.js";
+import { drawGrid } from "../render/grid.js";
+import { changedSegments } from "../render/locality.js";
+import { controlColor, curveColor, type Palette } from "../render/palette.js";
+import { drawTicks } from "../render/ticks.js";
+import { toScreen, toWorld, type Viewport } from "../render/viewport.js";
+import type { LabContext } from "./context.js";
+import { h, setText } from "./dom.js";
+import { curveHandles, labVectors, moveHandle, type Handle } from "./handles.js";
+import { PointOverlay } from "./overlay.js";
+import type { Entry, Good } from "./store.js";
+
+type Gesture =
+  | { kind: "drag"; id: number; ci: number; handle: Handle; grab: Vec; linked: number[]; key: string }
+  | { kind: "pan"; id: number; x: number; y: number; view: Scene["view"]; moved: boolean; insert: { ci: number; target: InsertTarget } | null }
+  | { kind: "pinch"; d0: number; mid: Vec; view: Scene["view"] };
+
+let dragCount = 0;
+
+/** Whether a curve closes on itself (its polygon is drawn closed, its seam gets a continuity label). */
+export function isClosed(c: CurveState): boolean {
+  switch (c.family) {
+    case "cardinal":
+    case "catmullRom":
+    case "kochanekBartels":
+      return c.ends === "closed";
+    case "bspline":
+      return c.bsplineEnds === "closed";
+    case "naturalSpline":
+      return c.naturalEnds === "closed";
+    default:
+      return false;
+  }
+}
+
+const samePoints = (a: readonly Vec[], b: readonly Vec[]) => a.length === b.length && a.every((p, i) => p[0] === b[i]![0] && p[1] === b[i]![1]);
+
+export class Editor {
+  readonly el: HTMLDivElement;
+  readonly canvas: HTMLCanvasElement;
+  readonly #ctx: CanvasRenderingContext2D;
+  readonly #app: LabContext;
+  readonly #mode: "main" | "compare";
+  readonly #hud: HTMLDivElement;
+  readonly #legend: HTMLDivElement;
+  readonly #title: HTMLDivElement | null;
+  readonly #overlay: PointOverlay | null;
+  readonly #pointers = new Map<number, { x: number; y: number; type: string }>();
+  readonly #resize: ResizeObserver;
+  #w = 0;
+  #h = 0;
+  #dpr = 1;
+  #gesture: Gesture | null = null;
+  #sized = false;
+
+  constructor(app: LabContext, mode: "main" | "compare") {
+    this.#app = app;
+    this.#mode = mode;
+    this.canvas = h("canvas", {
+      class: "cl-canvas",
+      tabindex: mode === "main" ? 0 : -1,
+      "aria-label": mode === "main" ? "Curve canvas" : "Comparison canvas",
+      "aria-describedby": null,
+    });
+    this.#ctx = this.canvas.getContext("2d")!;
+    this.#hud = h("div", { class: "cl-hud", "aria-hidden": "true" });
+    this.#legend = h("div", { class: "cl-legend", "aria-hidden": "true" });
+    this.#title = mode === "compare" ? h("div", { class: "cl-view-title" }) : null;
+    this.#overlay = mode === "main" ? new PointOverlay(app) : null;
+    this.el = h("div", { class: `cl-view cl-view-${mode}` }, this.canvas, this.#overlay?.el, this.#title, this.#hud, this.#legend);
+    this.canvas.addEventListener("pointerdown", (e) => this.#down(e));
+    this.canvas.addEventListener("pointermove", (e) => this.#move(e));
+    this.canvas.addEventListener("pointerup", (e) => this.#up(e, false));
+    this.canvas.addEventListener("pointercancel", (e) => this.#up(e, true));
+    this.canvas.addEventListener("pointerleave", () => {
+      if (!this.#gesture && this.#app.ui.highlight >= 0 && this.#app.ui.hoverT === null) this.#app.setUi({ highlight: -1 });
+    });
+    this.canvas.addEventListener("wheel", (e) => this.#wheel(e), { passive: false });
+    this.canvas.addEventListener("keydown", (e) => this.#key(e));
+    this.#resize = new ResizeObserver(() => this.#measure());
+    this.#resize.observe(this.el);
+  }
+
+  destroy(): void {
+    this.#resize.disconnect();
+    this.#overlay?.destroy();
+  }
+
+  #measure(): void {
+    const r = this.el.getBoundingClientRect();
+    const dpr = Math.max(1, Math.min(4, globalThis.devicePixelRatio || 1));
+    const w = Math.max(1, Math.round(r.width)), hh = Math.max(1, Math.round(r.height));
+    if (w === this.#w && hh === this.#h && dpr === this.#dpr) return;
+    this.#w = w;
+    this.#h = hh;
+    this.#dpr = dpr;
+    this.canvas.width = Math.round(w * dpr);
+    this.canvas.height = Math.round(hh * dpr);
+    this.canvas.style.width = `${w}px`;
+    this.canvas.style.height = `${hh}px`;
+    this.#sized = true;
+    this.#app.invalidate();
+  }
+
+  get sized(): boolean {
+    return this.#sized;
+  }
+
+  viewport(scene: Scene = this.#app.store.scene): Viewport {
+    return { x: scene.view.x, y: scene.view.y, zoom: scene.view.zoom, width: this.#w, height: this.#h, dpr: this.#dpr };
+  }
+
+  // ——— What this editor shows ———
+
+  /** [curve index, state, good build] for each curve drawn here. */
+  #curves(scene: Scene): { ci: number; state: CurveState; good: Good | null; entry: Entry | null }[] {
+    const entries = this.#app.store.entries();
+    if (this.#mode === "main") return entries.map((e, ci) => ({ ci, state: e.state, good: e.good, entry: e }));
+    const sel = scene.curves[scene.selected];
+    const cmp = this.#app.store.compare();
+    if (!sel || !cmp || !scene.compare) return [];
+    return [{ ci: scene.selected, state: { ...sel, family: scene.compare }, good: cmp.good, entry: { state: sel, built: cmp.built, good: cmp.good } }];
+  }
+
+  #handles(scene: Scene): Handle[] {
+    const sel = scene.curves[scene.selected];
+    if (!sel) return [];
+    if (this.#mode === "compare") return sel.points.map((p, i) => ({ kind: "point", index: i, pos: p, anchor: null, name: `Control point ${i + 1}`, input: i }));
+    const e = this.#app.store.entries()[scene.selected];
+    return curveHandles(sel, e?.good?.curve ?? null);
+  }
+
+  // ——— Drawing ———
+
+  update(scene: Scene): void {
+    if (!this.#sized) this.#measure();
+    if (!this.#sized) return;
+    const ctx = this.#ctx;
+    const vp = this.viewport(scene);
+    const pal = this.#app.palette();
+    const ui = this.#app.ui;
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    drawGrid(ctx, vp, pal);
+    const list = this.#curves(scene);
+    const sel = scene.selected;
+    const selState = scene.curves[sel];
+    // The other curves first, the selected one on top.
+    const order = list.filter((c) => c.ci !== sel).concat(list.filter((c) => c.ci === sel));
+    let hud = "";
+    for (const { ci, state, good, entry } of order) {
+      if (!state.visible) continue;
+      const isSel = ci === sel;
+      const color = curveColor(pal, ci, state.color);
+      const ok = entry?.built.ok ?? false;
+      // The lab's derivative controls are vectors, not positions: they are not on the polygon.
+      const poly = state.family === "constraints" ? state.points.filter((_, i) => !labVectors(state)[i]) : state.points;
+      if (scene.show.polygon && (isSel || this.#mode === "compare")) {
+        drawPolyline(ctx, vp, poly, { color: pal.polygon, width: 1.25, dash: [6, 4] }, isClosed(state));
+        if (good && good.phantoms.length && ok) this.#phantoms(ctx, vp, state, good, pal);
+      } else if (scene.show.polygon && list.length > 1) {
+        drawPolyline(ctx, vp, poly, { color, width: 1, dash: [3, 5], alpha: 0.35 }, isClosed(state));
+      }
+      if (!good) continue;
+      // §4.2: while a point is dragged, the segments that changed since the drag began.
+      const before = ui.drag ? (this.#mode === "compare" ? ui.drag.compareBefore : ui.drag.before[ci] ?? null) : null;
+      if (before && before !== good.curve) {
+        const changed = changedSegments(before, good.curve);
+        drawSegments(ctx, vp, good.curve, changed, { color: pal.change, width: 9, alpha: 0.45 });
+        if (isSel) {
+          const total = good.curve.segments;
+          hud = `Moving point ${ui.drag!.point + 1} changed ${changed.length} of ${total} segment${total === 1 ? "" : "s"}`;
+        }
+      }
+      if (scene.show.comb) drawComb(ctx, vp, good.curve, 24, 1, pal.comb);
+      drawCurve(ctx, vp, good.curve, { color, width: isSel ? 3 : 2.25, ...(ok ? {} : { dash: [8, 6] }) });
+      if (scene.show.ticks && isSel) drawTicks(ctx, vp, good.curve, Math.min(48, 4 * good.curve.segments + 4), pal);
+      const labelled = isSel || !selState || !samePoints(state.points, selState.points);
+      if (scene.show.continuity && labelled && ok) drawJointLabels(ctx, vp, jointLabels(good.curve, isClosed(state)), color, pal);
+      if (!isSel && this.#mode === "main") drawPoints(ctx, vp, state.points, { fill: () => color, outline: pal.background, radius: 3.5, hollow: true });
+    }
+    if (selState?.visible) this.#drawSelected(ctx, vp, scene, pal, list.find((c) => c.ci === sel) ?? null);
+    // The moving point on every other visible curve, at the same fraction of its domain.
+    for (const { ci, state, good } of list) {
+      if (ci === sel || !state.visible || !good) continue;
+      const [a, b] = good.curve.domain;
+      const p = good.curve.point(a + scene.t * (b - a));
+      drawPoints(ctx, vp, [p], { fill: () => curveColor(pal, ci, state.color), outline: pal.background, radius: 4.5 });
+    }
+    const e = list.find((c) => c.ci === sel)?.entry;
+    if (!hud && e && !e.built.ok) hud = e.good ? "The last valid curve is shown (dashed): see the message by the curve settings" : "This curve cannot be drawn yet: see the message by the curve settings";
+    setText(this.#hud, hud);
+    this.#hud.hidden = hud === "";
+    if (this.#title) setText(this.#title, scene.compare ? `Same points as ${FAMILY_LABELS[scene.compare]}` : "");
+    this.#drawLegend(scene);
+    this.#overlay?.update(scene, this.#handles(scene), vp);
+  }
+
+  #drawLegend(scene: Scene): void {
+    const items: [string, string][] = [];
+    if (scene.show.ticks) items.push(["cl-swatch-t", "equal steps of t"], ["cl-swatch-s", "equal arc length"]);
+    if (scene.show.comb) items.push(["cl-swatch-comb", "curvature comb"]);
+    if (this.#app.ui.drag) items.push(["cl-swatch-change", "changed segments"]);
+    const key = items.map((i) => i[1]).join("|");
+    if (this.#legend.dataset.key === key) return;
+    this.#legend.dataset.key = key;
+    this.#legend.replaceChildren(...items.map(([cls, text]) => h("span", { class: "cl-legend-item" }, h("span", { class: `cl-swatch ${cls}` }), text)));
+    this.#legend.hidden = items.length === 0;
+  }
+
+  #phantoms(ctx: CanvasRenderingContext2D, vp: Viewport, state: CurveState, good: Good, pal: Palette): void {
+    const k = good.phantoms.length / 2;
+    const before = good.phantoms.slice(0, k), after = good.phantoms.slice(k);
+    const n = state.points.length;
+    drawPolyline(ctx, vp, [...before, state.points[0]!], { color: pal.muted, width: 1, dash: [2, 4] });
+    drawPolyline(ctx, vp, [state.points[n - 1]!, ...after], { color: pal.muted, width: 1, dash: [2, 4] });
+    drawPoints(ctx, vp, good.phantoms, { fill: () => pal.muted, outline: pal.background, radius: 4, hollow: true });
+  }
+
+  #drawSelected(ctx: CanvasRenderingContext2D, vp: Viewport, scene: Scene, pal: Palette, item: { state: CurveState; good: Good | null; entry: Entry | null } | null): void {
+    if (!item) return;
+    const { state, good, entry } = item;
+    const ok = entry?.built.ok ?? false;
+    const curve = good?.curve ?? null;
+    const t = curve ? curve.domain[0] + scene.t * (curve.domain[1] - curve.domain[0]) : 0;
+    if (scene.show.construction && curve && ok) {
+      const levels = this.#construction(state, good!, t);
+      if (levels) drawLevels(ctx, vp, levels, pal);
+    }
+    const handles = this.#handles(scene);
+    const ui = this.#app.ui;
+    const touch = [...this.#pointers.values()].some((p) => p.type !== "mouse");
+    const r = touch ? 7 : 6;
+    // Vector handles: arrows from their anchor to the tip.
+    for (const hd of handles) {
+      if (!hd.anchor) continue;
+      drawArrow(ctx, vp, hd.anchor, hd.pos, { color: controlColor(pal, hd.index), width: 2, dash: hd.kind === "acceleration" ? [2, 3] : [] }, 10);
+    }
+    const tips = handles.filter((hd) => hd.anchor);
+    if (tips.length) drawPoints(ctx, vp, tips.map((hd) => hd.pos), { fill: (i) => controlColor(pal, tips[i]!.index), outline: pal.background, radius: r - 1.5, hollow: false });
+    const pts = handles.filter((hd) => !hd.anchor || hd.kind === "vector");
+    const points = pts.filter((hd) => hd.kind === "point");
+    drawPoints(ctx, vp, points.map((hd) => hd.pos), { fill: (i) => controlColor(pal, points[i]!.index), outline: pal.background, radius: r });
+    const focusPi = scene.selectedPoint;
+    for (const hd of handles) {
+      if (hd.input === ui.highlight && ui.highlight >= 0) drawRing(ctx, vp, hd.pos, r + 5, controlColor(pal, hd.index), 3);
+      if (hd.kind !== "tangent" && hd.kind !== "velocity" && hd.kind !== "acceleration" && hd.index === focusPi) drawRing(ctx, vp, hd.pos, r + 3, pal.text, 1.5);
+    }
+    // The moving point and its tangent (drawn as f′(t)/3, the length of a cubic Bézier's handle).
+    if (curve) {
+      const p = curve.point(t);
+      if (scene.show.tangent) {
+        const d = curve.derivative(t);
+        drawArrow(ctx, vp, p, [p[0]! + d[0]! / 3, p[1]! + d[1]! / 3], { color: pal.accent, width: 2 }, 9);
+      }
+      drawPoints(ctx, vp, [p], { fill: () => pal.accent, outline: pal.background, radius: 6 });
+    }
+  }
+
+  /** de Casteljau levels (Bézier) or de Boor levels (B-spline) at t, or null. */
+  #construction(state: CurveState, good: Good, t: number): number[][][] | null {
+    const curve = good.curve;
+    if (state.family === "bezier") return casteljauLevels(state.points, t);
+    if (state.family === "bezierSpline") {
+      const seg = curve.segmentAt(t);
+      const d = state.degree;
+      const pts = state.points.slice(seg.index * d, seg.index * d + d + 1);
+      return pts.length === d + 1 ? casteljauLevels(pts, (t - seg.t0) / (seg.t1 - seg.t0)) : null;
+    }
+    if (state.family === "bspline" && good.knots) {
+      const d = state.order;
+      let pts: readonly Vec[] = state.points;
+      if (state.bsplineEnds === "extra") {
+        const k = good.phantoms.length / 2;
+        pts = [...good.phantoms.slice(0, k), ...state.points, ...good.phantoms.slice(k)];
+      } else if (state.bsplineEnds === "closed") {
+        pts = [...state.points, ...state.points.slice(0, d - 1)];
+      }
+      return deBoorLevels(pts, good.knots, d, t);
+    }
+    return null;
+  }
+
+  // ——— Input ———
+
+  #local(e: PointerEvent | WheelEvent | MouseEvent): [number, number] {
+    const r = this.canvas.getBoundingClientRect();
+    return [e.clientX - r.left, e.clientY - r.top];
+  }
+
+  #hitHandle(scene: Scene, sx: number, sy: number, reach: number): { ci: number; handle: Handle } | null {
+    const vp = this.viewport(scene);
+    let best: { ci: number; handle: Handle } | null = null, bestD = reach;
+    const handles = this.#handles(scene);
+    // Tips last in the list are drawn on top, so search from the end.
+    for (let k = handles.length - 1; k >= 0; k--) {
+      const hd = handles[k]!;
+      const [x, y] = toScreen(vp, hd.pos[0], hd.pos[1]);
+      const d = Math.hypot(x - sx, y - sy);
+      if (d < bestD) {
+        bestD = d;
+        best = { ci: scene.selected, handle: hd };
+      }
+    }
+    if (best || this.#mode === "compare") return best;
+    // Then the other curves' points: grabbing one selects its curve.
+    scene.curves.forEach((c, ci) => {
+      if (ci === scene.selected || !c.visible) return;
+      c.points.forEach((p, i) => {
+        const [x, y] = toScreen(vp, p[0], p[1]);
+        const d = Math.hypot(x - sx, y - sy);
+        if (d < bestD) {
+          bestD = d;
+          best = { ci, handle: { kind: "point", index: i, pos: p, anchor: null, name: `Control point ${i + 1}`, input: i } };
+        }
+      });
+    });
+    return best;
+  }
+
+  /** The nearest point on the selected curve (or, failing that, its polygon) within reach, as an insertion target. */
+  #hitInsert(scene: Scene, sx: number, sy: number, reach: number): { ci: number; target: InsertTarget } | null {
+    const ci = scene.selected;
+    const state = scene.curves[ci];
+    if (!state || !state.visible || state.family === "constraints") return null;
+    const vp = this.viewport(scene);
+    const good = this.#mode === "main" ? this.#app.store.entries()[ci]?.good : this.#app.store.compare()?.good;
+    const q = toWorld(vp, sx, sy);
+    if (good) {
+      const curve = good.curve;
+      const per = curve.segments > 200 ? 8 : 32;
+      const xy = sample(curve, per);
+      let best = -1, bestD = reach / vp.zoom, bestS = 0;
+      for (let k = 0; k + 1 < xy.length / 2; k++) {
+        const r = projectOnEdge([xy[2 * k]!, xy[2 * k + 1]!], [xy[2 * k + 2]!, xy[2 * k + 3]!], q);
+        if (r.d < bestD) {
+          bestD = r.d;
+          best = k;
+          bestS = r.s;
+        }
+      }
+      if (best >= 0) {
+        const segment = Math.min(Math.floor(best / per), curve.segments - 1);
+        const u = Math.min(1, (best - segment * per + bestS) / per);
+        const t = curve.breaks[segment]! + u * (curve.breaks[segment + 1]! - curve.breaks[segment]!);
+        const p = curve.point(t);
+        return { ci, target: { on: "curve", segment, u, t, point: [p[0]!, p[1]!] } };
+      }
+    }
+    if (scene.show.polygon && this.#mode === "main") {
+      let best = -1, bestD = reach / vp.zoom;
+      for (let i = 0; i + 1 < state.points.length; i++) {
+        const r = projectOnEdge(state.points[i]!, state.points[i + 1]!, q);
+        if (r.d < bestD) {
+          bestD = r.d;
+          best = i;
+        }
+      }
+      if (best >= 0) {
+        const r = projectOnEdge(state.points[best]!, state.points[best + 1]!, q);
+        const a = state.points[best]!, b = state.points[best + 1]!;
+        return { ci, target: { on: "polygon", edge: best, point: [a[0] + r.s * (b[0] - a[0]), a[1] + r.s * (b[1] - a[1])] } };
+      }
+    }
+    return null;
+  }
+
+  #down(e: PointerEvent): void {
+    if (e.button !== 0 && e.pointerType === "mouse") return;
+    this.#app.inputMark();
+    const [sx, sy] = this.#local(e);
+    this.#pointers.set(e.pointerId, { x: sx, y: sy, type: e.pointerType });
+    try {
+      this.canvas.setPointerCapture(e.pointerId);
+    } catch {
+      /* synthetic events may have no capturable pointer */
+    }
+    const store = this.#app.store;
+    const scene = store.scene;
+    if (this.#pointers.size === 2) {
+      this.#endDrag();
+      const [a, b] = [...this.#pointers.values()];
+      const mid = toWorld(this.viewport(), (a!.x + b!.x) / 2, (a!.y + b!.y) / 2);
+      this.#gesture = { kind: "pinch", d0: Math.max(1, Math.hypot(a!.x - b!.x, a!.y - b!.y)), mid, view: scene.view };
+      return;
+    }
+    if (this.#pointers.size > 2) return;
+    const reach = e.pointerType === "mouse" ? 11 : 24;
+    const hit = this.#app.readonly ? null : this.#hitHandle(scene, sx, sy, reach);
+    if (hit) {
+      e.preventDefault();
+      const { ci, handle } = hit;
+      const [wx, wy] = toWorld(this.viewport(), sx, sy);
+      const c = scene.curves[ci]!;
+      const linked = handle.kind === "point" && this.#mode === "main"
+        ? scene.curves.map((o, k) => (k !== ci && o.visible && samePoints(o.points, c.points) ? k : -1)).filter((k) => k >= 0)
+        : [];
+      store.replace(select(scene, ci, handle.kind === "tangent" || handle.kind === "point" || handle.kind === "vector" ? handle.index : scene.selectedPoint));
+      const entries = store.entries();
+      this.#app.setUi({
+        drag: { before: entries.map((en) => en.good?.curve ?? null), compareBefore: store.compare()?.good?.curve ?? null, point: handle.index, curve: ci },
+        highlight: handle.input,
+      });
+      this.#gesture = { kind: "drag", id: e.pointerId, ci, handle, grab: [handle.pos[0] - wx, handle.pos[1] - wy], linked, key: `drag:${++dragCount}` };
+      return;
+    }
+    const insert = this.#app.readonly ? null : this.#hitInsert(scene, sx, sy, e.pointerType === "mouse" ? 8 : 16);
+    this.#gesture = { kind: "pan", id: e.pointerId, x: sx, y: sy, view: scene.view, moved: false, insert };
+  }
+
+  #move(e: PointerEvent): void {
+    const [sx, sy] = this.#local(e);
+    const p = this.#pointers.get(e.pointerId);
+    if (p) {
+      p.x = sx;
+      p.y = sy;
+    }
+    const g = this.#gesture;
+    const store = this.#app.store;
+    if (!g) {
+      if (e.pointerType !== "mouse") return;
+      const hit = this.#hitHandle(store.scene, sx, sy, 11);
+      const input = hit && hit.ci === store.scene.selected ? hit.handle.input : -1;
+      this.canvas.classList.toggle("is-grab", hit !== null);
+      if (input !== this.#app.ui.highlight && this.#app.ui.hoverT === null) {
+        this.#app.inputMark();
+        this.#app.setUi({ highlight: input });
+      }
+      return;
+    }
+    this.#app.inputMark();
+    if (g.kind === "pinch") {
+      const pts = [...this.#pointers.values()];
+      if (pts.length < 2) return;
+      const [a, b] = pts;
+      const d = Math.max(1, Math.hypot(a!.x - b!.x, a!.y - b!.y));
+      const zoom = g.view.zoom * (d / g.d0);
+      const mx = (a!.x + b!.x) / 2, my = (a!.y + b!.y) / 2;
+      // Keep the world point that was under the fingers' midpoint under it.
+      const vp = { ...this.viewport(), zoom };
+      const x = g.mid[0] - (mx - vp.width / 2) / zoom, y = g.mid[1] + (my - vp.height / 2) / zoom;
+      store.replace(setView(store.scene, { x, y, zoom }));
+      return;
+    }
+    if (e.pointerId !== g.id) return;
+    if (g.kind === "drag") {
+      const [wx, wy] = toWorld(this.viewport(), sx, sy);
+      const pos: Vec = [wx + g.grab[0], wy + g.grab[1]];
+      let next = moveHandle(store.scene, g.ci, g.handle, pos);
+      if (g.linked.length) next = movePoints(next, g.linked.map((k) => ({ curve: k, point: g.handle.index, p: pos })));
+      store.commit(next, { key: g.key });
+      return;
+    }
+    if (!g.moved && Math.hypot(sx - g.x, sy - g.y) < 4) return;
+    g.moved = true;
+    this.canvas.classList.add("is-panning");
+    const zoom = g.view.zoom;
+    store.replace(setView(store.scene, { x: g.view.x - (sx - g.x) / zoom, y: g.view.y + (sy - g.y) / zoom, zoom }));
+  }
+
+  #endDrag(): void {
+    if (this.#gesture?.kind === "drag") {
+      this.#app.store.seal();
+      this.#app.setUi({ drag: null });
+    }
+    this.#gesture = null;
+  }
+
+  #up(e: PointerEvent, cancelled: boolean): void {
+    this.#pointers.delete(e.pointerId);
+    const g = this.#gesture;
+    this.canvas.classList.remove("is-panning");
+    if (!g) return;
+    this.#app.inputMark();
+    if (g.kind === "pinch") {
+      if (this.#pointers.size < 2) this.#gesture = null;
+      return;
+    }
+    if (e.pointerId !== g.id) return;
+    if (g.kind === "drag") {
+      this.#endDrag();
+      return;
+    }
+    this.#gesture = null;
+    if (!cancelled && !g.moved && g.insert) {
+      const store = this.#app.store;
+      const scene = store.scene;
+      const good = store.entries()[g.insert.ci]?.good?.curve ?? null;
+      const r = insertAt(scene, g.insert.ci, good, g.insert.target);
+      if (r) {
+        store.commit(r.point >= 0 ? select(r.scene, g.insert.ci, r.point) : r.scene);
+        this.#app.announce(r.point >= 0 ? `Control point ${r.point + 1} inserted` : "Knot inserted: one more control point, the same curve");
+      }
+    }
+  }
+
+  #wheel(e: WheelEvent): void {
+    e.preventDefault();
+    this.#app.inputMark();
+    const [sx, sy] = this.#local(e);
+    const store = this.#app.store;
+    const vp = this.viewport();
+    // Trackpad pinches arrive as wheel events with ctrlKey and small deltas.
+    const k = Math.exp(-e.deltaY * (e.ctrlKey ? 0.01 : 0.0015) * (e.deltaMode === 1 ? 16 : 1));
+    store.replace(setView(store.scene, zoomAt(vp, sx, sy, k)));
+  }
+
+  #key(e: KeyboardEvent): void {
+    const store = this.#app.store;
+    const vp = this.viewport();
+    const step = (e.shiftKey ? 160 : 40) / vp.zoom;
+    const v = store.scene.view;
+    let next: Scene["view"] | null = null;
+    switch (e.key) {
+      case "ArrowLeft": next = { ...v, x: v.x - step }; break;
+      case "ArrowRight": next = { ...v, x: v.x + step }; break;
+      case "ArrowUp": next = { ...v, y: v.y + step }; break;
+      case "ArrowDown": next = { ...v, y: v.y - step }; break;
+      case "+": case "=": next = zoomAt(vp, vp.width / 2, vp.height / 2, 1.25); break;
+      case "-": case "_": next = zoomAt(vp, vp.width / 2, vp.height / 2, 0.8); break;
+      case "0": this.#app.fit(); e.preventDefault(); return;
+      default: return;
+    }
+    e.preventDefault();
+    this.#app.inputMark();
+    store.replace(setView(store.scene, next));
+  }
+}
+
+/** The view zoomed by factor k about the screen point (sx, sy). */
+export function zoomAt(vp: Viewport, sx: number, sy: number, k: number): Scene["view"] {
+  const [wx, wy] = toWorld(vp, sx, sy);
+  const zoom = vp.zoom * k;
+  return { x: wx - (sx - vp.width / 2) / zoom, y: wy + (sy - vp.height / 2) / zoom, zoom };
+}

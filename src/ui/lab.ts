@@ -1,0 +1,303 @@
+/**
+ * The curve lab as a mountable component: `mountLab(root, { scene })` builds the whole app
+ * inside any element or shadow root and returns a handle. The scene is the single source of
+ * truth; every change goes through the store, and one requestAnimationFrame per burst of
+ * input redraws what changed. Styles are a constructable stylesheet adopted by the root's
+ * document or shadow root (no inline <style>, no style attributes in markup), so the app runs
+ * under `Content-Security-Policy: default-src 'self'`.
+ */
+import { fitView, setView } from "../state/actions.js";
+import { findPreset } from "../state/presets.js";
+import { makeCurveState, makeScene, PANELS, type PanelId, type Scene, type Vec } from "../state/scene.js";
+import type { Palette } from "../render/palette.js";
+import { toScreen } from "../render/viewport.js";
+import { BlendingPanel } from "./blending-panel.js";
+import type { LabContext, UiState } from "./context.js";
+import { CurvePanel } from "./curve-panel.js";
+import { h } from "./dom.js";
+import { Editor } from "./editor.js";
+import { curveHandles } from "./handles.js";
+import { KnotLine } from "./knot-line.js";
+import { LabPanel } from "./lab-panel.js";
+import { MatrixPanel } from "./matrix-panel.js";
+import { Notes } from "./notes.js";
+import { ParamBar } from "./param-bar.js";
+import { Store } from "./store.js";
+import { initTheme, readPalette } from "./theme.js";
+import { Toolbar } from "./toolbar.js";
+import css from "./styles.css?inline";
+
+export interface LabOptions {
+  /** The scene to show; a default scene when omitted. */
+  readonly scene?: Scene;
+  /** Which panels may be shown at all (default: every panel). */
+  readonly panels?: readonly PanelId[];
+  /** View only: pan, zoom and the parameter slider work, nothing is edited. */
+  readonly readonly?: boolean;
+  /** Called after each frame in which the scene changed. */
+  readonly onChange?: (scene: Scene) => void;
+}
+
+export interface LabHandle {
+  getScene(): Scene;
+  /** Replaces the scene; `undoable: false` also clears nothing but records no step. */
+  setScene(scene: Scene, options?: { undoable?: boolean }): void;
+  undo(): void;
+  redo(): void;
+  destroy(): void;
+}
+
+/** Six points for the default scene. */
+const START: Vec[] = [[1, 1.5], [2.5, 4.5], [4.5, 5], [6, 2], [8, 1.5], [9, 4.5]];
+
+/** The scene shown when none is given: a Catmull-Rom spline with both panels. */
+export function defaultScene(): Scene {
+  return makeScene([makeCurveState("catmullRom", START)]);
+}
+
+let sheet: CSSStyleSheet | null = null;
+function adoptStyles(root: HTMLElement | ShadowRoot): () => void {
+  sheet ??= (() => {
+    const s = new CSSStyleSheet();
+    s.replaceSync(css);
+    return s;
+  })();
+  const target: DocumentOrShadowRoot = root instanceof ShadowRoot ? root : root.ownerDocument;
+  if (!target.adoptedStyleSheets.includes(sheet)) target.adoptedStyleSheets = [...target.adoptedStyleSheets, sheet];
+  const s = sheet;
+  return () => {
+    if (root instanceof ShadowRoot) root.adoptedStyleSheets = root.adoptedStyleSheets.filter((x) => x !== s);
+  };
+}
+
+export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {}): LabHandle {
+  const unadopt = adoptStyles(root);
+  const app = h("div", { class: "cl-app" });
+  const live = h("div", { class: "cl-sr", role: "status", "aria-live": "polite" });
+  const store = new Store(options.scene ?? defaultScene());
+  const allowed = new Set<PanelId>(options.panels ?? PANELS);
+
+  const ui: UiState = { highlight: -1, hoverT: null, drag: null, playing: false, version: 0 };
+  let palette: Palette | null = null;
+  let raf = 0;
+  let inputOpen = false;
+  let notified: Scene | null = null;
+  let pendingFocus: string | null = null;
+  // Fitting waits until the layout has settled (panels and notes change the canvas's size in
+  // the frames after a scene is loaded): a countdown of frames, then a fit.
+  let fitIn = options.scene ? 0 : 3;
+  let fitMode: "always" | "clipped" = "always";
+
+  const invalidate = () => {
+    if (!raf) raf = requestAnimationFrame(frame);
+  };
+  const ctx: LabContext = {
+    store,
+    ui,
+    root: app,
+    readonly: options.readonly ?? false,
+    palette: () => (palette ??= readPalette(app)),
+    invalidate,
+    setUi(patch) {
+      Object.assign(ui, patch);
+      ui.version++;
+      invalidate();
+    },
+    inputMark() {
+      // One mark per frame: the first input after the last drawing starts the measurement.
+      if (!inputOpen) {
+        inputOpen = true;
+        performance.mark("curvelab:input");
+      }
+      invalidate();
+    },
+    mainViewport: () => editor.viewport(),
+    fit,
+    focusHandle(name) {
+      pendingFocus = name;
+      invalidate();
+    },
+    announce(text) {
+      live.textContent = "";
+      requestAnimationFrame(() => (live.textContent = text));
+    },
+    loadPreset(id) {
+      const p = findPreset(id);
+      if (!p) return;
+      ui.playing = false;
+      store.commit(p.scene(), { whole: true });
+      fitIn = 3;
+      fitMode = "clipped";
+      ctx.announce(`Loaded ${p.title}`);
+    },
+  };
+
+  const theme = initTheme(app, () => {
+    palette = null;
+    blending.repaint();
+    invalidate();
+  });
+  const toolbar = new Toolbar(ctx, () => theme.toggle(), () => theme.current());
+  const notes = new Notes();
+  const editor = new Editor(ctx, "main");
+  const compare = new Editor(ctx, "compare");
+  const knots = new KnotLine(ctx);
+  const param = new ParamBar(ctx);
+  const curvePanel = new CurvePanel(ctx);
+  const blending = new BlendingPanel(ctx);
+  const matrix = new MatrixPanel(ctx);
+  const lab = new LabPanel(ctx);
+
+  const panelToggles = new Map<PanelId, HTMLButtonElement>();
+  const names: Record<PanelId, string> = { blending: "Blending functions", matrix: "Basis matrix", lab: "Constraint lab" };
+  const toggles = h(
+    "div",
+    { class: "cl-panel-toggles", role: "group", "aria-label": "Panels" },
+    ...PANELS.filter((p) => allowed.has(p)).map((p) => {
+      const b = h("button", {
+        type: "button",
+        class: "cl-btn cl-btn-small cl-btn-toggle",
+        "aria-pressed": "false",
+        onclick: () => {
+          const s = store.scene;
+          const on = s.panels.includes(p);
+          store.replace({ ...s, panels: on ? s.panels.filter((x) => x !== p) : [...s.panels, p] });
+        },
+      }, names[p]);
+      panelToggles.set(p, b);
+      return b;
+    }),
+  );
+
+  const views = h("div", { class: "cl-views" }, editor.el, compare.el);
+  const stage = h("section", { class: "cl-stage", "aria-label": "Canvas" }, views, knots.el, param.el);
+  const side = h("div", { class: "cl-side" }, toggles, curvePanel.el, lab.el, blending.el, matrix.el);
+  app.append(toolbar.el, notes.el, h("div", { class: "cl-body" }, stage, side), live);
+  root.appendChild(app);
+
+  /** Every position on screen that matters: points, handle tips (lab vectors at their tips, not their raw values). */
+  function positions(scene: Scene): Vec[] {
+    const out: Vec[] = [];
+    const entries = store.entries();
+    scene.curves.forEach((c, i) => {
+      if (!c.visible && i !== scene.selected) return;
+      const hs = curveHandles(c, entries[i]?.good?.curve ?? null);
+      for (const x of hs) if (i === scene.selected || x.kind === "point" || x.kind === "vector") out.push(x.pos);
+    });
+    return out;
+  }
+
+  function fit(): void {
+    const vp = editor.viewport();
+    if (vp.width < 2) return;
+    store.replace(setView(store.scene, fitView(positions(store.scene), vp.width, vp.height)));
+  }
+
+  /** After loading a scene: keep its view unless something would fall outside the canvas. */
+  function fitIfClipped(): void {
+    const s = store.scene;
+    const vp = editor.viewport(s);
+    if (vp.width < 2) return;
+    const out = positions(s).some(([x, y]) => {
+      const [sx, sy] = toScreen(vp, x, y);
+      return sx < 16 || sy < 16 || sx > vp.width - 16 || sy > vp.height - 16;
+    });
+    if (out) fit();
+  }
+
+  function frame(): void {
+    raf = 0;
+    const scene = store.scene;
+    const c = scene.curves[scene.selected];
+    const showLab = allowed.has("lab") && (scene.panels.includes("lab") || c?.family === "constraints");
+    const parts: [string, () => void][] = [
+      ["toolbar", () => toolbar.update(scene)],
+      ["notes", () => notes.update(scene)],
+      ["editor", () => editor.update(scene)],
+      ["compare", () => {
+        compare.el.hidden = !scene.compare;
+        if (scene.compare) compare.update(scene);
+      }],
+      ["knots", () => knots.update(scene)],
+      ["param", () => param.update(scene)],
+      ["curve", () => curvePanel.update(scene)],
+      ["lab", () => lab.update(scene, showLab)],
+      ["blending", () => blending.update(scene, allowed.has("blending") && scene.panels.includes("blending"))],
+      ["matrix", () => matrix.update(scene, allowed.has("matrix") && scene.panels.includes("matrix"))],
+      ["toggles", () => {
+        for (const [p, b] of panelToggles) b.setAttribute("aria-pressed", String(p === "lab" ? showLab : scene.panels.includes(p)));
+      }],
+    ];
+    for (const [name, run] of parts) {
+      try {
+        run();
+      } catch (e) {
+        // A drawing bug must not take the rest of the app down with it.
+        console.error(`curvelab: ${name} failed to update`, e);
+      }
+    }
+    if (fitIn > 0 && editor.sized) {
+      fitIn--;
+      if (fitIn === 0) {
+        if (fitMode === "always") fit();
+        else fitIfClipped();
+        fitMode = "always";
+      } else invalidate();
+    }
+    performance.mark("curvelab:drawn");
+    inputOpen = false;
+    app.dataset.ready = "true";
+    if (pendingFocus) {
+      const name = pendingFocus;
+      pendingFocus = null;
+      const b = [...app.querySelectorAll<HTMLButtonElement>("button.cl-pt")].find((x) => x.getAttribute("aria-label") === name);
+      b?.focus();
+    }
+    if (scene !== notified) {
+      notified = scene;
+      options.onChange?.(scene);
+    }
+  }
+
+  const unsubscribe = store.subscribe(() => invalidate());
+  const onKey = (e: KeyboardEvent) => {
+    if (!(e.ctrlKey || e.metaKey) || e.altKey) return;
+    const t = e.target as HTMLElement;
+    // Text fields keep their own undo.
+    if (t instanceof HTMLInputElement && (t.type === "text" || t.type === "number")) return;
+    if (t instanceof HTMLTextAreaElement) return;
+    const k = e.key.toLowerCase();
+    if (k === "z" && !e.shiftKey) {
+      e.preventDefault();
+      if (!ctx.readonly) store.undo();
+    } else if ((k === "z" && e.shiftKey) || k === "y") {
+      e.preventDefault();
+      if (!ctx.readonly) store.redo();
+    }
+  };
+  app.addEventListener("keydown", onKey);
+  invalidate();
+
+  return {
+    getScene: () => store.scene,
+    setScene(scene, o = {}) {
+      if (o.undoable === false) store.replace(scene);
+      else store.commit(scene, { whole: true });
+    },
+    undo: () => store.undo(),
+    redo: () => store.redo(),
+    destroy() {
+      if (raf) cancelAnimationFrame(raf);
+      param.stop();
+      unsubscribe();
+      theme.destroy();
+      toolbar.menu.destroy();
+      editor.destroy();
+      compare.destroy();
+      blending.destroy();
+      app.removeEventListener("keydown", onKey);
+      app.remove();
+      unadopt();
+    },
+  };
+}

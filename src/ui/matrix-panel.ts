@@ -1,0 +1,197 @@
+/**
+ * The "Basis matrix" panel: the matrix of the segment under the cursor exactly as the
+ * evaluator multiplies it (`segmentAt(t).basis`), entries as exact fractions where they are,
+ * beside the constraint matrix C, the segment's controls p, and f(u) = u · B · p with the
+ * current numbers. A switch shows the tutorial's ascending power vector [1 u u² u³] (§3–5)
+ * or the descending one [u³ u² u 1] of its §6.3.1 B-spline matrix.
+ */
+import { constraintMatrix, formatEntry, inverse, reverseRows } from "../lib/index.js";
+import type { PolyCurve } from "../lib/polynomial.js";
+import type { CurveState, Scene } from "../state/scene.js";
+import type { LabContext } from "./context.js";
+import { panel } from "./controls.js";
+import { h, nextId, num, setText, sub, sup } from "./dom.js";
+import { inputInfo } from "./inputs.js";
+import { controlColor } from "../render/palette.js";
+
+const power = (r: number) => (r === 0 ? "1" : r === 1 ? "u" : `u${sup(r)}`);
+
+/** A table whose cells are rewritten only when their text changes. */
+class MatrixTable {
+  readonly el: HTMLTableElement;
+  #shape = "";
+  #cells: HTMLTableCellElement[][] = [];
+  #rowHeads: HTMLTableCellElement[] = [];
+  #colHeads: HTMLTableCellElement[] = [];
+
+  constructor(label: string, cls = "") {
+    this.el = h("table", { class: `cl-matrix ${cls}`, "aria-label": label });
+  }
+
+  set(rows: readonly string[], cols: readonly string[], cells: readonly (readonly string[])[], colColors?: readonly string[]): void {
+    const shape = `${rows.length}x${cols.length}`;
+    if (shape !== this.#shape) {
+      this.#shape = shape;
+      this.#colHeads = cols.map(() => h("th", { scope: "col" }));
+      this.#rowHeads = rows.map(() => h("th", { scope: "row" }));
+      this.#cells = rows.map(() => cols.map(() => h("td")));
+      this.el.replaceChildren(
+        h("thead", {}, h("tr", {}, h("td", { class: "cl-corner" }), ...this.#colHeads)),
+        h("tbody", {}, ...rows.map((_, r) => h("tr", {}, this.#rowHeads[r]!, ...this.#cells[r]!))),
+      );
+    }
+    cols.forEach((c, i) => {
+      const th = this.#colHeads[i]!;
+      setText(th, c);
+      const color = colColors?.[i] ?? "";
+      if (th.style.borderBottomColor !== color) th.style.borderBottomColor = color;
+    });
+    rows.forEach((r, i) => setText(this.#rowHeads[i]!, r));
+    cells.forEach((row, r) => row.forEach((text, i) => setText(this.#cells[r]![i]!, text)));
+  }
+}
+
+export class MatrixPanel {
+  readonly el: HTMLElement;
+  readonly #app: LabContext;
+  readonly #caption: HTMLElement;
+  readonly #B = new MatrixTable("Basis matrix", "cl-matrix-b");
+  readonly #C = new MatrixTable("Constraint matrix");
+  readonly #M = new MatrixTable("Mix matrix");
+  readonly #P = new MatrixTable("Segment controls");
+  readonly #cTitle: HTMLElement;
+  readonly #mBox: HTMLElement;
+  readonly #cNote: HTMLElement;
+  readonly #formula: HTMLElement;
+  readonly #asc: HTMLInputElement;
+  readonly #desc: HTMLInputElement;
+  #key: unknown[] = [];
+
+  constructor(app: LabContext) {
+    this.#app = app;
+    const name = nextId("cl-order");
+    const radio = (value: "ascending" | "descending", text: string) => {
+      const id = nextId("cl-r");
+      const input = h("input", { type: "radio", name, id, value });
+      input.addEventListener("change", () => {
+        if (!input.checked) return;
+        const store = this.#app.store;
+        store.replace({ ...store.scene, powerOrder: value });
+      });
+      return { input, el: h("span", { class: "cl-radio" }, input, h("label", { for: id }, text)) };
+    };
+    const a = radio("ascending", "[1 u u² u³] (§3–5)");
+    const d = radio("descending", "[u³ u² u 1] (§6.3.1)");
+    this.#asc = a.input;
+    this.#desc = d.input;
+    this.#caption = h("p", { class: "cl-caption" });
+    this.#cTitle = h("h3", {}, "Constraint matrix C = B⁻¹");
+    this.#cNote = h("p", { class: "cl-hint" });
+    this.#mBox = h("div", { class: "cl-mat-box" }, h("h3", {}, "Mix M (controls in each constraint)"), this.#M.el);
+    this.#formula = h("div", { class: "cl-formula", "aria-label": "f(u) = u · B · p with the current numbers" });
+    const p = panel(
+      "Basis matrix",
+      "cl-matrix-panel",
+      h("fieldset", { class: "cl-order" }, h("legend", {}, "Power order"), a.el, d.el),
+      this.#caption,
+      h("div", { class: "cl-mats" },
+        h("div", { class: "cl-mat-box" }, h("h3", {}, "B (as the evaluator uses it)"), this.#B.el),
+        h("div", { class: "cl-mat-box" }, h("h3", {}, "Controls p"), this.#P.el),
+      ),
+      this.#formula,
+      h("div", { class: "cl-mats" }, h("div", { class: "cl-mat-box" }, this.#cTitle, this.#C.el, this.#cNote), this.#mBox),
+    );
+    this.el = p.el;
+  }
+
+  update(scene: Scene, visible: boolean): void {
+    this.el.hidden = !visible;
+    if (!visible) return;
+    const c = scene.curves[scene.selected];
+    const good = this.#app.store.entries()[scene.selected]?.good ?? null;
+    if (!c || !good) return;
+    const curve = good.curve;
+    const [a, b] = curve.domain;
+    const t = a + scene.t * (b - a);
+    const key = [curve, t, scene.powerOrder, this.#app.palette()];
+    if (key.every((x, i) => x === this.#key[i])) return;
+    this.#key = key;
+    this.#asc.checked = scene.powerOrder === "ascending";
+    this.#desc.checked = scene.powerOrder === "descending";
+    this.#render(c, curve, t, scene.powerOrder === "descending");
+  }
+
+  #render(c: CurveState, curve: PolyCurve, t: number, desc: boolean): void {
+    const pal = this.#app.palette();
+    const seg = curve.segmentAt(t);
+    const u = (t - seg.t0) / (seg.t1 - seg.t0);
+    const n = seg.basis.length; // degree + 1
+    const k = seg.controls.length;
+    const piece = curve.pieces[seg.index]!;
+    const window = piece.window;
+    const j = seg.index;
+    const globalLabels: Partial<Record<CurveState["family"], string[]>> = {
+      // The segment's own controls, which the family computes from every input.
+      naturalChain: [`p${sub(j)}`, `f′(${j})`, `f″(${j})`, `p${sub(j + 1)}`],
+      naturalSpline: [`p${sub(j)}`, `h·m${sub(j)}`, `p${sub(j + 1)}`, `h·m${sub(j + 1)}`],
+      midpointChain: [`f(${j})`, `p${sub(j + 1)}`],
+    };
+    const colLabels = seg.controls.map((_, i) => {
+      if (!window) return globalLabels[c.family]?.[i] ?? `c${sub(i)}`;
+      const info = inputInfo(c, window[i]!);
+      const sc = piece.scale?.[i] ?? 1;
+      return sc !== 1 ? `${num(sc, 3)}·${info.label}` : info.label;
+    });
+    const colColors = seg.controls.map((_, i) => (window ? controlColor(pal, Math.max(0, inputInfo(c, window[i]!).point)) : ""));
+    const order = Array.from({ length: n }, (_, r) => (desc ? n - 1 - r : r));
+    const B = desc ? reverseRows(seg.basis) : seg.basis;
+    this.#B.set(order.map(power), colLabels, B.map((row) => row.map((x) => formatEntry(x))), colColors);
+    setText(
+      this.#caption,
+      `Segment ${seg.index + 1} of ${curve.segments}, t ∈ [${num(seg.t0, 3)}, ${num(seg.t1, 3)}], u = ${num(u, 3)}` +
+        (window ? "" : " — a global family: this segment's controls are the segment's own f, f′, … computed from every point"),
+    );
+    this.#P.set(colLabels, ["x", "y"], seg.controls.map((p) => [num(p[0]!, 3), num(p[1]!, 3)]), undefined);
+
+    // C: the lab's own constraint matrix (with its mix), or B⁻¹ when B is square and invertible.
+    let C: number[][] | null = null;
+    let mix: number[][] | null = null;
+    if (c.family === "constraints") {
+      try {
+        C = constraintMatrix(c.constraints.map((r) => ({ u: r.u, derivative: r.derivative })));
+        if (c.constraints.some((r) => r.mix)) mix = c.constraints.map((r, i) => r.mix ?? c.constraints.map((_, j) => (i === j ? 1 : 0)));
+      } catch {
+        C = null;
+      }
+    } else if (n === k) {
+      C = inverse(seg.basis);
+    }
+    const powers = order.map(power);
+    if (C) {
+      // Columns of C multiply a₀ … aₙ, so the descending order reverses them.
+      const cols = desc ? C.map((row) => row.slice().reverse()) : C;
+      this.#C.set(colLabels.length === n ? colLabels : C.map((_, i) => `p${sub(i)}`), powers.map((p) => `·${p === "1" ? "a₀" : p}`), cols.map((row) => row.map((x) => formatEntry(x))));
+      this.#C.el.hidden = false;
+      setText(this.#cTitle, mix ? "Constraint matrix C (B = C⁻¹ · M)" : "Constraint matrix C = B⁻¹");
+      setText(this.#cNote, "Row i says what control i is in terms of the coefficients: p = C · a.");
+    } else {
+      this.#C.el.hidden = true;
+      setText(this.#cTitle, "Constraint matrix C");
+      setText(this.#cNote, n !== k ? `B is ${n} × ${k}: the segment blends ${k} controls with ${n} coefficients, so it has no square C.` : "B is singular here, so no C gives these controls (tension 1 makes both end tangents zero).");
+    }
+    this.#mBox.hidden = !mix;
+    if (mix) this.#M.set(colLabels, colLabels, mix.map((row) => row.map((x) => formatEntry(x))));
+
+    // f(u) = u · B · p, with numbers.
+    const uvec = order.map((r) => u ** r);
+    const w = Array.from({ length: k }, (_, i) => seg.basis.reduce((s, row, r) => s + u ** r * row[i]!, 0));
+    const p = curve.point(t);
+    const line = (label: string, text: string) => h("div", {}, h("span", { class: "cl-f-label" }, label), h("span", { class: "cl-mono" }, text));
+    this.#formula.replaceChildren(
+      line("f(u) =", "u · B · p"),
+      line("u =", `[${uvec.map((x) => num(x, 3)).join("  ")}]`),
+      line("u · B =", `[${w.map((x) => num(x, 3)).join("  ")}]`),
+      line(`f(${num(u, 3)}) =`, `(${num(p[0]!, 3)}, ${num(p[1]!, 3)})`),
+    );
+  }
+}

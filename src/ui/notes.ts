@@ -1,0 +1,44 @@
+/** The preset's notes above the canvas: its title, the tutorial section, and what to notice. */
+import { findPreset } from "../state/presets.js";
+import type { Scene } from "../state/scene.js";
+import { h, setText } from "./dom.js";
+
+export class Notes {
+  readonly el: HTMLElement;
+  readonly #title: HTMLElement;
+  readonly #section: HTMLElement;
+  readonly #group: HTMLElement;
+  readonly #text: HTMLElement;
+  #hiddenFor: string | null = null;
+  #shown: string | null = null;
+
+  constructor() {
+    this.#title = h("h2", { class: "cl-notes-title" });
+    this.#section = h("span", { class: "cl-badge" });
+    this.#group = h("span", { class: "cl-badge cl-badge-quiet" });
+    this.#text = h("p", { class: "cl-notes-text" });
+    const close = h("button", { type: "button", class: "cl-btn cl-btn-icon cl-notes-close", "aria-label": "Hide notes", onclick: () => this.#hide() }, "×");
+    this.el = h("aside", { class: "cl-notes", "aria-label": "About this scene" }, h("div", { class: "cl-notes-head" }, this.#title, this.#section, this.#group, close), this.#text);
+    this.el.hidden = true;
+  }
+
+  #hide(): void {
+    this.#hiddenFor = this.#shown;
+    this.el.hidden = true;
+  }
+
+  update(scene: Scene): void {
+    const p = scene.preset ? findPreset(scene.preset) : undefined;
+    const id = p?.id ?? null;
+    if (id !== this.#shown) {
+      this.#shown = id;
+      if (p) {
+        setText(this.#title, p.title);
+        setText(this.#section, p.section);
+        setText(this.#group, p.group === "Figures" ? "Figure" : p.group === "Exercises" ? "Exercise" : "Idea");
+        setText(this.#text, p.notes);
+      }
+    }
+    this.el.hidden = !p || this.#hiddenFor === id;
+  }
+}

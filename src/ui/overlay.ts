@@ -1,0 +1,183 @@
+/**
+ * Keyboard access to the canvas: one invisible-but-focusable button over every control and
+ * handle of the selected curve, named "Control point N" (N from 1), "Tangent at point N", ….
+ * The buttons take no pointer events (the canvas does its own hit testing); they exist for
+ * focus, the focus ring, and keys:
+ *   arrows move (Shift: ten times further), Delete / Backspace removes the point,
+ *   Insert or + adds a point after it, [ and ] (or Page Up / Page Down) go to the previous /
+ *   next point, Home / End to the first / last.
+ * With many points only the selected one is in the tab order (a roving tab stop).
+ */
+import { deletePoint, insertPoint, pointAfter, select, splitBezierSegment } from "../state/actions.js";
+import type { Scene, Vec } from "../state/scene.js";
+import { gridStep } from "../render/grid.js";
+import { toScreen, type Viewport } from "../render/viewport.js";
+import type { LabContext } from "./context.js";
+import { h } from "./dom.js";
+import { moveHandle, type Handle } from "./handles.js";
+
+/** Above this many controls, only the selected one is a tab stop. */
+const TAB_ALL = 32;
+
+export class PointOverlay {
+  readonly el: HTMLDivElement;
+  readonly #app: LabContext;
+  #buttons: HTMLButtonElement[] = [];
+  #handles: Handle[] = [];
+  #signature = "";
+  #pos: Float64Array = new Float64Array(0);
+  #keySeq = 0;
+
+  constructor(app: LabContext) {
+    this.#app = app;
+    this.el = h("div", { class: "cl-points", role: "group", "aria-label": "Control points of the selected curve" });
+    this.el.addEventListener("keydown", (e) => this.#key(e));
+    this.el.addEventListener("focusin", (e) => this.#focus(e));
+  }
+
+  destroy(): void {
+    this.el.replaceChildren();
+  }
+
+  update(scene: Scene, handles: Handle[], vp: Viewport): void {
+    this.#handles = handles;
+    const sig = `${scene.selected}|${handles.map((hd) => hd.kind[0]).join("")}|${this.#app.readonly}`;
+    if (sig !== this.#signature) {
+      this.#signature = sig;
+      const focused = this.#focusedName();
+      this.#buttons = handles.map((hd, k) =>
+        h("button", { type: "button", class: `cl-pt cl-pt-${hd.kind}`, "aria-label": hd.name, "data-k": k, tabindex: -1 }),
+      );
+      this.el.replaceChildren(...this.#buttons);
+      this.#pos = new Float64Array(handles.length * 2).fill(NaN);
+      if (focused) this.focus(focused);
+    }
+    const roving = handles.length > TAB_ALL;
+    for (let k = 0; k < handles.length; k++) {
+      const hd = handles[k]!, b = this.#buttons[k]!;
+      const [sx, sy] = toScreen(vp, hd.pos[0], hd.pos[1]);
+      if (this.#pos[2 * k] !== sx || this.#pos[2 * k + 1] !== sy) {
+        this.#pos[2 * k] = sx;
+        this.#pos[2 * k + 1] = sy;
+        b.style.transform = `translate(${sx.toFixed(1)}px, ${sy.toFixed(1)}px)`;
+        b.dataset.x = String(hd.pos[0]);
+        b.dataset.y = String(hd.pos[1]);
+        b.hidden = !(sx > -40 && sy > -40 && sx < vp.width + 40 && sy < vp.height + 40) && document.activeElement !== b;
+      }
+      const isSel = hd.kind !== "tangent" && hd.kind !== "velocity" && hd.kind !== "acceleration" && hd.index === scene.selectedPoint;
+      const tab = this.#app.readonly ? -1 : roving ? (isSel || (scene.selectedPoint < 0 && k === 0) ? 0 : -1) : 0;
+      if (b.tabIndex !== tab) b.tabIndex = tab;
+      const pressed = isSel ? "true" : "false";
+      if (b.getAttribute("aria-pressed") !== pressed) b.setAttribute("aria-pressed", pressed);
+    }
+  }
+
+  #focusedName(): string | null {
+    const a = this.el.ownerDocument.activeElement;
+    const root = this.el.getRootNode() as Document | ShadowRoot;
+    const active = (root as ShadowRoot).activeElement ?? a;
+    return active instanceof HTMLButtonElement && this.el.contains(active) ? active.getAttribute("aria-label") : null;
+  }
+
+  /** Focuses the button with this accessible name, if there is one. */
+  focus(name: string): boolean {
+    const b = this.#buttons.find((x) => x.getAttribute("aria-label") === name);
+    if (!b) return false;
+    b.hidden = false;
+    b.tabIndex = 0;
+    b.focus();
+    return true;
+  }
+
+  #target(e: Event): { k: number; hd: Handle } | null {
+    const b = (e.target as HTMLElement).closest?.("button.cl-pt") as HTMLButtonElement | null;
+    if (!b) return null;
+    const k = Number(b.dataset.k);
+    const hd = this.#handles[k];
+    return hd ? { k, hd } : null;
+  }
+
+  #focus(e: FocusEvent): void {
+    const t = this.#target(e);
+    if (!t) return;
+    const store = this.#app.store;
+    const pi = t.hd.kind === "velocity" || t.hd.kind === "acceleration" ? store.scene.selectedPoint : t.hd.index;
+    store.replace(select(store.scene, store.scene.selected, pi));
+    this.#app.setUi({ highlight: t.hd.input });
+  }
+
+  #key(e: KeyboardEvent): void {
+    if (this.#app.readonly) return;
+    const t = this.#target(e);
+    if (!t) return;
+    const { hd } = t;
+    const store = this.#app.store;
+    const scene = store.scene;
+    const ci = scene.selected;
+    const vp = this.#app.mainViewport();
+    const base = gridStep(vp?.zoom ?? scene.view.zoom) / 5;
+    const step = base * (e.shiftKey ? 10 : 1);
+    // Keyboard moves land on multiples of the small step, so coordinates stay tidy.
+    const snap = (x: number) => Number((Math.round(x / base) * base).toPrecision(12));
+    const move = (dx: number, dy: number) => {
+      store.commit(moveHandle(scene, ci, hd, [snap(hd.pos[0] + dx), snap(hd.pos[1] + dy)]), { key: `key:${++this.#keySeq}` });
+    };
+    const points = this.#handles.filter((x) => x.kind === "point" || x.kind === "vector");
+    const goTo = (i: number) => {
+      const target = points[Math.max(0, Math.min(points.length - 1, i))];
+      if (target) this.focus(target.name);
+    };
+    const c = scene.curves[ci]!;
+    switch (e.key) {
+      case "ArrowLeft": move(-step, 0); break;
+      case "ArrowRight": move(step, 0); break;
+      case "ArrowUp": move(0, step); break;
+      case "ArrowDown": move(0, -step); break;
+      case "[": case "PageUp": goTo(hd.index - 1); break;
+      case "]": case "PageDown": goTo(hd.index + 1); break;
+      case "Home": goTo(0); break;
+      case "End": goTo(points.length - 1); break;
+      case "Delete":
+      case "Backspace": {
+        if (hd.kind !== "point" && hd.kind !== "vector") return;
+        const next = deletePoint(scene, ci, hd.index);
+        if (next === scene) {
+          this.#app.announce(c.family === "constraints" ? "The constraint lab's controls follow its rows: change the degree in the lab" : "A curve keeps at least two points");
+          break;
+        }
+        store.commit(next);
+        const left = Math.max(0, Math.min(hd.index, next.curves[ci]!.points.length) - (c.family === "bezierSpline" ? 0 : 1));
+        this.#app.announce(`Control point ${hd.index + 1} deleted`);
+        this.#app.focusHandle(`Control point ${Math.min(left, next.curves[ci]!.points.length - 1) + 1}`);
+        break;
+      }
+      case "Insert":
+      case "+":
+      case "=": {
+        if (hd.kind !== "point" && hd.kind !== "vector") return;
+        let next: Scene, at: number;
+        if (c.family === "bezierSpline" && c.degree > 1) {
+          const seg = Math.min(Math.floor(hd.index / c.degree), (c.points.length - 1) / c.degree - 1);
+          next = splitBezierSegment(scene, ci, seg, 0.5);
+          at = seg * c.degree + c.degree;
+        } else {
+          at = hd.index + 1;
+          next = insertPoint(scene, ci, at, pointAfter(c, hd.index));
+        }
+        if (next === scene) {
+          this.#app.announce(c.family === "constraints" ? "The constraint lab's controls follow its rows: change the degree in the lab" : "No more points can be added");
+          break;
+        }
+        store.commit(select(next, ci, at));
+        this.#app.announce(`Control point ${at + 1} inserted`);
+        this.#app.focusHandle(`Control point ${at + 1}`);
+        break;
+      }
+      default:
+        return;
+    }
+    e.preventDefault();
+    e.stopPropagation();
+    this.#app.inputMark();
+  }
+}

@@ -1,0 +1,99 @@
+/**
+ * Under the canvas: the "Parameter t" slider with play/pause (the moving point, its tangent
+ * and the construction follow it), the overlays to show, and the side-by-side comparison
+ * family for §4.2's locality.
+ */
+import { setShow, setT } from "../state/actions.js";
+import { FAMILIES, FAMILY_LABELS, type Family, type Scene, type ShowFlags } from "../state/scene.js";
+import type { LabContext } from "./context.js";
+import { choice, toggle } from "./controls.js";
+import { h, nextId, num, setText } from "./dom.js";
+
+const SHOW: [keyof ShowFlags, string][] = [
+  ["polygon", "Control polygon"],
+  ["construction", "Construction"],
+  ["tangent", "Tangent"],
+  ["ticks", "Equal t / arc length"],
+  ["comb", "Curvature comb"],
+  ["continuity", "Continuity"],
+];
+
+export class ParamBar {
+  readonly el: HTMLElement;
+  readonly #app: LabContext;
+  readonly #slider: HTMLInputElement;
+  readonly #play: HTMLButtonElement;
+  readonly #readout: HTMLElement;
+  readonly #toggles: Map<keyof ShowFlags, HTMLInputElement> = new Map();
+  readonly #compare: ReturnType<typeof choice<string>>;
+  #raf = 0;
+  #last = 0;
+
+  constructor(app: LabContext) {
+    this.#app = app;
+    const store = app.store;
+    const id = nextId("cl-t");
+    this.#slider = h("input", { type: "range", id, min: 0, max: 1, step: 0.001, value: String(store.scene.t), class: "cl-t-slider" });
+    this.#slider.addEventListener("input", () => {
+      app.inputMark();
+      store.replace(setT(store.scene, Number(this.#slider.value)));
+    });
+    this.#play = h("button", { type: "button", class: "cl-btn cl-btn-play", "aria-label": "Play", onclick: () => this.#toggle() }, "▶");
+    this.#readout = h("output", { class: "cl-t-readout", for: id });
+    const toggles = SHOW.map(([k, label]) => {
+      const t = toggle(label, store.scene.show[k], (on) => store.replace(setShow(store.scene, k, on)));
+      this.#toggles.set(k, t.input);
+      return t.el;
+    });
+    const opts: [string, string][] = [["", "No comparison"], ...FAMILIES.filter((f) => f !== "constraints").map((f) => [f, FAMILY_LABELS[f]] as [string, string])];
+    this.#compare = choice("Compare with", opts, store.scene.compare ?? "", (v) => store.replace({ ...store.scene, compare: (v || null) as Family | null }));
+    this.el = h(
+      "div",
+      { class: "cl-parambar" },
+      h("div", { class: "cl-t-row" }, this.#play, h("label", { for: id, class: "cl-label" }, "Parameter t"), this.#slider, this.#readout),
+      h("div", { class: "cl-show", role: "group", "aria-label": "Show" }, ...toggles, this.#compare.el),
+    );
+  }
+
+  #toggle(): void {
+    const playing = !this.#app.ui.playing;
+    this.#app.setUi({ playing });
+    if (playing) {
+      this.#last = performance.now();
+      const step = (now: number) => {
+        if (!this.#app.ui.playing) return;
+        const dt = Math.min(0.1, (now - this.#last) / 1000);
+        this.#last = now;
+        const store = this.#app.store;
+        // One sweep of the domain in six seconds, then around again.
+        let t = store.scene.t + dt / 6;
+        if (t > 1) t -= 1;
+        store.replace(setT(store.scene, t));
+        this.#raf = requestAnimationFrame(step);
+      };
+      this.#raf = requestAnimationFrame(step);
+    } else cancelAnimationFrame(this.#raf);
+  }
+
+  stop(): void {
+    cancelAnimationFrame(this.#raf);
+  }
+
+  update(scene: Scene): void {
+    if (document.activeElement !== this.#slider && Number(this.#slider.value) !== scene.t) this.#slider.value = String(scene.t);
+    const playing = this.#app.ui.playing;
+    setText(this.#play, playing ? "❚❚" : "▶");
+    this.#play.setAttribute("aria-label", playing ? "Pause" : "Play");
+    for (const [k, input] of this.#toggles) if (input.checked !== scene.show[k]) input.checked = scene.show[k];
+    this.#compare.set(scene.compare ?? "");
+    const good = this.#app.store.entries()[scene.selected]?.good;
+    if (good) {
+      const [a, b] = good.curve.domain;
+      const t = a + scene.t * (b - a);
+      const s = good.curve.locate(t);
+      const u = good.curve.local(s, t);
+      setText(this.#readout, `t = ${num(t, 3)} (segment ${s + 1}, u = ${num(u, 3)})`);
+      this.#slider.setAttribute("aria-valuetext", `t = ${num(t, 3)}`);
+    } else setText(this.#readout, "");
+  }
+}

@@ -1,0 +1,98 @@
+/**
+ * The "Tutorial scenes" menu: every preset, grouped (Figures, Exercises, Ideas), each with
+ * its title and section. A menu button opens it; arrow keys move through the items, Escape
+ * closes it.
+ */
+import { PRESETS, type Preset } from "../state/presets.js";
+import type { LabContext } from "./context.js";
+import { h, nextId } from "./dom.js";
+
+const GROUPS: Preset["group"][] = ["Figures", "Exercises", "Ideas"];
+
+export class PresetsMenu {
+  readonly el: HTMLElement;
+  readonly #app: LabContext;
+  readonly #button: HTMLButtonElement;
+  readonly #menu: HTMLElement;
+  readonly #items: HTMLButtonElement[];
+  readonly #outside = (e: Event) => {
+    if (!this.el.contains(e.composedPath()[0] as Node) && !e.composedPath().includes(this.el)) this.close();
+  };
+
+  constructor(app: LabContext) {
+    this.#app = app;
+    const id = nextId("cl-menu");
+    this.#button = h("button", { type: "button", class: "cl-btn cl-btn-menu", "aria-haspopup": "menu", "aria-expanded": "false", "aria-controls": id }, "Tutorial scenes");
+    this.#items = [];
+    const groups = GROUPS.map((g) => {
+      const list = PRESETS.filter((p) => p.group === g);
+      if (!list.length) return null;
+      const gid = nextId("cl-g");
+      return h(
+        "div",
+        { class: "cl-menu-group", role: "group", "aria-labelledby": gid },
+        h("div", { class: "cl-menu-heading", id: gid, role: "presentation" }, g),
+        ...list.map((p) => {
+          const item = h(
+            "button",
+            { type: "button", role: "menuitem", class: "cl-menu-item", tabindex: -1, "data-preset": p.id, onclick: () => this.#pick(p.id) },
+            h("span", { class: "cl-menu-title" }, p.title),
+            h("span", { class: "cl-menu-section" }, p.section),
+          );
+          this.#items.push(item);
+          return item;
+        }),
+      );
+    });
+    this.#menu = h("div", { class: "cl-menu", id, role: "menu", "aria-label": "Tutorial scenes", hidden: true }, ...groups);
+    this.el = h("div", { class: "cl-menu-wrap" }, this.#button, this.#menu);
+    this.#button.addEventListener("click", () => (this.#menu.hidden ? this.open() : this.close()));
+    this.#button.addEventListener("keydown", (e) => {
+      if (e.key === "ArrowDown") {
+        e.preventDefault();
+        this.open();
+      }
+    });
+    this.#menu.addEventListener("keydown", (e) => this.#key(e));
+  }
+
+  open(): void {
+    this.#menu.hidden = false;
+    this.#button.setAttribute("aria-expanded", "true");
+    const cur = this.#items.find((i) => i.dataset.preset === this.#app.store.scene.preset) ?? this.#items[0];
+    cur?.focus();
+    this.el.ownerDocument.addEventListener("pointerdown", this.#outside, true);
+  }
+
+  close(focusButton = false): void {
+    if (this.#menu.hidden) return;
+    this.#menu.hidden = true;
+    this.#button.setAttribute("aria-expanded", "false");
+    this.el.ownerDocument.removeEventListener("pointerdown", this.#outside, true);
+    if (focusButton) this.#button.focus();
+  }
+
+  #pick(id: string): void {
+    this.close(true);
+    this.#app.loadPreset(id);
+  }
+
+  #key(e: KeyboardEvent): void {
+    const i = this.#items.indexOf(e.target as HTMLButtonElement);
+    const go = (k: number) => this.#items[(k + this.#items.length) % this.#items.length]?.focus();
+    switch (e.key) {
+      case "ArrowDown": go(i + 1); break;
+      case "ArrowUp": go(i - 1); break;
+      case "Home": go(0); break;
+      case "End": go(this.#items.length - 1); break;
+      case "Escape": this.close(true); break;
+      case "Tab": this.close(); return;
+      default: return;
+    }
+    e.preventDefault();
+  }
+
+  destroy(): void {
+    this.el.ownerDocument.removeEventListener("pointerdown", this.#outside, true);
+  }
+}

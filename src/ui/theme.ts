@@ -1,0 +1,88 @@
+/**
+ * Light and dark themes. The stylesheet defines both (prefers-color-scheme by default, a
+ * data-theme attribute when the user picks one); drawings read the colours from its custom
+ * properties, so the palette lives in one place.
+ */
+import type { Palette } from "../render/palette.js";
+
+const KEY = "curvelab:theme";
+
+function list(style: CSSStyleDeclaration, prefix: string): string[] {
+  const out: string[] = [];
+  for (let i = 0; i < 16; i++) {
+    const v = style.getPropertyValue(`${prefix}${i}`).trim();
+    if (!v) break;
+    out.push(v);
+  }
+  return out;
+}
+
+/** The palette of the theme in force on `el`. */
+export function readPalette(el: Element): Palette {
+  const s = getComputedStyle(el);
+  const v = (name: string, fallback: string) => s.getPropertyValue(name).trim() || fallback;
+  const controls = list(s, "--cl-c");
+  const curves = list(s, "--cl-k");
+  return {
+    background: v("--cl-canvas", "#fff"),
+    grid: v("--cl-grid", "#eee"),
+    gridMajor: v("--cl-grid-major", "#ddd"),
+    axis: v("--cl-axis", "#999"),
+    text: v("--cl-text", "#111"),
+    muted: v("--cl-muted", "#666"),
+    polygon: v("--cl-polygon", "#999"),
+    accent: v("--cl-accent", "#2563eb"),
+    change: v("--cl-change", "#f59e0b"),
+    tickT: v("--cl-tick-t", "#dc2626"),
+    tickS: v("--cl-tick-s", "#059669"),
+    comb: v("--cl-comb", "#7c3aed"),
+    construction: list(s, "--cl-build").length ? list(s, "--cl-build") : ["#888"],
+    controls: controls.length ? controls : ["#2563eb"],
+    curves: curves.length ? curves : ["#111"],
+    font: v("--cl-font", "system-ui, sans-serif"),
+  };
+}
+
+export type ThemeName = "light" | "dark";
+
+export interface ThemeControl {
+  /** The theme shown now. */
+  current(): ThemeName;
+  /** Switches to the other theme and remembers the choice. */
+  toggle(): ThemeName;
+  destroy(): void;
+}
+
+/** Applies a remembered choice to `root` and reports changes (toggle, or the system's scheme). */
+export function initTheme(root: HTMLElement, onChange: () => void): ThemeControl {
+  const media = typeof matchMedia === "function" ? matchMedia("(prefers-color-scheme: dark)") : null;
+  let saved: string | null = null;
+  try {
+    saved = localStorage.getItem(KEY);
+  } catch {
+    saved = null;
+  }
+  if (saved === "light" || saved === "dark") root.dataset.theme = saved;
+  const current = (): ThemeName => (root.dataset.theme as ThemeName | undefined) ?? (media?.matches ? "dark" : "light");
+  const listener = () => {
+    if (!root.dataset.theme) onChange();
+  };
+  media?.addEventListener("change", listener);
+  return {
+    current,
+    toggle() {
+      const next: ThemeName = current() === "dark" ? "light" : "dark";
+      root.dataset.theme = next;
+      try {
+        localStorage.setItem(KEY, next);
+      } catch {
+        /* storage may be unavailable (private mode, sandboxed frame): the choice lasts for this page */
+      }
+      onChange();
+      return next;
+    },
+    destroy() {
+      media?.removeEventListener("change", listener);
+    },
+  };
+}

@@ -1,0 +1,79 @@
+/**
+ * The bar above the canvas: the scenes menu, one chip per curve (select it; its panels are
+ * shown), add a curve, undo and redo, reset the view, and the theme switch.
+ */
+import { addCurve, select } from "../state/actions.js";
+import { FAMILY_LABELS, LIMITS, type Scene } from "../state/scene.js";
+import { curveColor } from "../render/palette.js";
+import type { LabContext } from "./context.js";
+import { h, setText } from "./dom.js";
+import { PresetsMenu } from "./presets-menu.js";
+
+export class Toolbar {
+  readonly el: HTMLElement;
+  readonly menu: PresetsMenu;
+  readonly #app: LabContext;
+  readonly #chips: HTMLElement;
+  readonly #undo: HTMLButtonElement;
+  readonly #redo: HTMLButtonElement;
+  readonly #add: HTMLButtonElement;
+  readonly #theme: HTMLButtonElement;
+  #sig = "";
+
+  constructor(app: LabContext, onTheme: () => void, themeName: () => string) {
+    this.#app = app;
+    this.menu = new PresetsMenu(app);
+    const store = app.store;
+    this.#chips = h("div", { class: "cl-chips", role: "group", "aria-label": "Curves" });
+    this.#add = h("button", { type: "button", class: "cl-btn cl-btn-quiet", title: "Add a curve", onclick: () => store.commit(addCurve(store.scene)) }, "+ Curve");
+    this.#undo = h("button", { type: "button", class: "cl-btn", title: "Undo (Ctrl+Z)", onclick: () => store.undo() }, "Undo");
+    this.#redo = h("button", { type: "button", class: "cl-btn", title: "Redo (Ctrl+Shift+Z)", onclick: () => store.redo() }, "Redo");
+    const reset = h("button", { type: "button", class: "cl-btn", title: "Fit every curve in the view (0 on the canvas)", onclick: () => app.fit() }, "Reset view");
+    this.#theme = h("button", { type: "button", class: "cl-btn cl-btn-icon", "aria-pressed": "false", onclick: () => onTheme() }, "Dark theme");
+    this.el = h(
+      "header",
+      { class: "cl-bar" },
+      h("span", { class: "cl-brand" }, "curvelab"),
+      this.menu.el,
+      h("div", { class: "cl-bar-curves" }, this.#chips, app.readonly ? null : this.#add),
+      h("div", { class: "cl-bar-end" }, app.readonly ? null : this.#undo, app.readonly ? null : this.#redo, reset, this.#theme),
+    );
+    this.#themeName = themeName;
+  }
+
+  readonly #themeName: () => string;
+
+  update(scene: Scene): void {
+    const pal = this.#app.palette();
+    const sig = `${scene.selected}|${scene.curves.map((c) => `${c.family}:${c.color}:${c.visible}`).join(",")}|${pal.curves[0]}`;
+    if (sig !== this.#sig) {
+      this.#sig = sig;
+      const store = this.#app.store;
+      this.#chips.replaceChildren(
+        ...scene.curves.map((c, i) => {
+          const dot = h("span", { class: "cl-dot" });
+          dot.style.background = curveColor(pal, i, c.color);
+          return h(
+            "button",
+            {
+              type: "button",
+              class: `cl-chip-btn${c.visible ? "" : " is-hidden"}`,
+              "aria-pressed": i === scene.selected ? "true" : "false",
+              title: `Curve ${i + 1}: ${FAMILY_LABELS[c.family]}`,
+              onclick: () => store.replace(select(store.scene, i)),
+            },
+            dot,
+            `${i + 1} · ${FAMILY_LABELS[c.family].replace(/ \(.*\)$/, "")}`,
+          );
+        }),
+      );
+      this.#add.disabled = scene.curves.length >= LIMITS.curves;
+    }
+    this.#undo.disabled = !this.#app.store.canUndo;
+    this.#redo.disabled = !this.#app.store.canRedo;
+    const dark = this.#themeName() === "dark";
+    setText(this.#theme, dark ? "Light theme" : "Dark theme");
+    this.#theme.setAttribute("aria-pressed", "false");
+    this.#theme.title = dark ? "Switch to the light theme" : "Switch to the dark theme";
+  }
+}
