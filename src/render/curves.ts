@@ -151,6 +151,8 @@ export function drawArrow(ctx: CanvasRenderingContext2D, vp: Viewport, from: rea
   stroke(ctx, vp, s);
 }
 
+const widths = new Map<string, number>();
+
 /** Text next to a world point, on a background pill so it reads over curves and grid. */
 export function drawLabel(
   ctx: CanvasRenderingContext2D,
@@ -162,7 +164,13 @@ export function drawLabel(
   screenTransform(ctx, vp);
   const [sx, sy] = toScreen(vp, q[0]!, q[1]!);
   ctx.font = o.font;
-  const w = ctx.measureText(text).width + 8;
+  const wk = `${o.font}|${text}`;
+  let tw = widths.get(wk);
+  if (tw === undefined) {
+    tw = ctx.measureText(text).width;
+    if (widths.size < 512) widths.set(wk, tw);
+  }
+  const w = tw + 8;
   const x = sx + (o.dx ?? 0) - w / 2, y = sy + (o.dy ?? 0) - 9;
   ctx.globalAlpha = 0.85;
   ctx.fillStyle = o.background;

@@ -140,9 +140,31 @@ export class Editor {
     return [{ ci: scene.selected, state: { ...sel, family: scene.compare }, good: cmp.good, entry: { state: sel, built: cmp.built, good: cmp.good } }];
   }
 
+  #handleCache: { state: CurveState | null; curve: unknown; handles: Handle[] } = { state: null, curve: null, handles: [] };
+
+  /** The selected curve's handles, recomputed only when the curve changed. */
   #handles(scene: Scene): Handle[] {
     const sel = scene.curves[scene.selected];
     if (!sel) return [];
+    const key = this.#mode === "main" ? (this.#app.store.entries()[scene.selected]?.good?.curve ?? null) : null;
+    const hc = this.#handleCache;
+    if (hc.state === sel && hc.curve === key) return hc.handles;
+    let handles: Handle[];
+    const prev = hc.state;
+    if (prev && prev.family === sel.family && prev.points.length === sel.points.length && hc.handles.length === sel.points.length && hc.handles.every((x) => x.kind === "point")) {
+      // Only points, and the same ones: replace the handles of the points that moved.
+      handles = hc.handles;
+      for (let i = 0; i < sel.points.length; i++) {
+        if (sel.points[i] === prev.points[i]) continue;
+        if (handles === hc.handles) handles = handles.slice();
+        handles[i] = { ...handles[i]!, pos: sel.points[i]! };
+      }
+    } else handles = this.#computeHandles(scene, sel);
+    this.#handleCache = { state: sel, curve: key, handles };
+    return handles;
+  }
+
+  #computeHandles(scene: Scene, sel: CurveState): Handle[] {
     if (this.#mode === "compare") return sel.points.map((p, i) => ({ kind: "point", index: i, pos: p, anchor: null, name: `Control point ${i + 1}`, input: i }));
     const e = this.#app.store.entries()[scene.selected];
     return curveHandles(sel, e?.good?.curve ?? null);
@@ -157,8 +179,7 @@ export class Editor {
     const vp = this.viewport(scene);
     const pal = this.#app.palette();
     const ui = this.#app.ui;
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
-    drawGrid(ctx, vp, pal);
+    this.#grid(ctx, vp, pal);
     const list = this.#curves(scene);
     const sel = scene.selected;
     const selState = scene.curves[sel];
@@ -211,6 +232,23 @@ export class Editor {
     if (this.#title) setText(this.#title, scene.compare ? `Same points as ${FAMILY_LABELS[scene.compare]}` : "");
     this.#drawLegend(scene);
     this.#overlay?.update(scene, this.#handles(scene), vp);
+  }
+
+  #gridLayer: HTMLCanvasElement | null = null;
+  #gridKey: unknown[] = [];
+
+  /** The grid, drawn once per view into its own canvas and copied while the view stays. */
+  #grid(ctx: CanvasRenderingContext2D, vp: Viewport, pal: Palette): void {
+    const key = [vp.x, vp.y, vp.zoom, vp.width, vp.height, vp.dpr, pal];
+    const layer = (this.#gridLayer ??= document.createElement("canvas"));
+    if (!key.every((k, i) => k === this.#gridKey[i])) {
+      this.#gridKey = key;
+      layer.width = this.canvas.width;
+      layer.height = this.canvas.height;
+      drawGrid(layer.getContext("2d")!, vp, pal);
+    }
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.drawImage(layer, 0, 0);
   }
 
   #drawLegend(scene: Scene): void {

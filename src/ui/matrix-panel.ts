@@ -11,9 +11,10 @@ import type { CurveState, Scene } from "../state/scene.js";
 import type { LabContext } from "./context.js";
 import { panel } from "./controls.js";
 import { h, nextId, num, setText, sub, sup } from "./dom.js";
-import { inputInfo } from "./inputs.js";
+import { inputInfo, inputOffset } from "./inputs.js";
 import { controlColor } from "../render/palette.js";
 
+const inputOffsetKey = (c: CurveState) => inputOffset(c);
 const power = (r: number) => (r === 0 ? "1" : r === 1 ? "u" : `u${sup(r)}`);
 
 /** A table whose cells are rewritten only when their text changes. */
@@ -63,6 +64,7 @@ export class MatrixPanel {
   readonly #mBox: HTMLElement;
   readonly #cNote: HTMLElement;
   readonly #formula: HTMLElement;
+  readonly #formulaLines: [HTMLElement, HTMLElement][];
   readonly #asc: HTMLInputElement;
   readonly #desc: HTMLInputElement;
   #key: unknown[] = [];
@@ -88,7 +90,8 @@ export class MatrixPanel {
     this.#cTitle = h("h3", {}, "Constraint matrix C = B⁻¹");
     this.#cNote = h("p", { class: "cl-hint" });
     this.#mBox = h("div", { class: "cl-mat-box" }, h("h3", {}, "Mix M (controls in each constraint)"), this.#M.el);
-    this.#formula = h("div", { class: "cl-formula", "aria-label": "f(u) = u · B · p with the current numbers" });
+    this.#formulaLines = [["f(u) =", "u · B · p"], ["u =", ""], ["u · B =", ""], ["f(u) =", ""]].map(([a, b]): [HTMLElement, HTMLElement] => [h("span", { class: "cl-f-label" }, a!), h("span", { class: "cl-mono" }, b!)]);
+    this.#formula = h("div", { class: "cl-formula", "aria-label": "f(u) = u · B · p with the current numbers" }, ...this.#formulaLines.map(([a, b]) => h("div", {}, a, b)));
     const p = panel(
       "Basis matrix",
       "cl-matrix-panel",
@@ -121,38 +124,62 @@ export class MatrixPanel {
     this.#render(c, curve, t, scene.powerOrder === "descending");
   }
 
+  #staticKey: unknown[] = [];
+
   #render(c: CurveState, curve: PolyCurve, t: number, desc: boolean): void {
     const pal = this.#app.palette();
-    const seg = curve.segmentAt(t);
-    const u = (t - seg.t0) / (seg.t1 - seg.t0);
-    const n = seg.basis.length; // degree + 1
-    const k = seg.controls.length;
-    const piece = curve.pieces[seg.index]!;
+    // The segment under t and its matrix: the very objects segmentAt(t) copies out.
+    const j = curve.locate(t);
+    const piece = curve.pieces[j]!;
+    const t0 = curve.breaks[j]!, t1 = curve.breaks[j + 1]!;
+    const u = curve.local(j, t);
+    const basis = piece.basis;
+    const controls = piece.controls;
+    const n = basis.length; // degree + 1
+    const k = controls.length;
     const window = piece.window;
-    const j = seg.index;
     const globalLabels: Partial<Record<CurveState["family"], string[]>> = {
       // The segment's own controls, which the family computes from every input.
       naturalChain: [`p${sub(j)}`, `f′(${j})`, `f″(${j})`, `p${sub(j + 1)}`],
       naturalSpline: [`p${sub(j)}`, `h·m${sub(j)}`, `p${sub(j + 1)}`, `h·m${sub(j + 1)}`],
       midpointChain: [`f(${j})`, `p${sub(j + 1)}`],
     };
-    const colLabels = seg.controls.map((_, i) => {
+    const colLabels = controls.map((_, i) => {
       if (!window) return globalLabels[c.family]?.[i] ?? `c${sub(i)}`;
       const info = inputInfo(c, window[i]!);
       const sc = piece.scale?.[i] ?? 1;
       return sc !== 1 ? `${num(sc, 3)}·${info.label}` : info.label;
     });
-    const colColors = seg.controls.map((_, i) => (window ? controlColor(pal, Math.max(0, inputInfo(c, window[i]!).point)) : ""));
-    const order = Array.from({ length: n }, (_, r) => (desc ? n - 1 - r : r));
-    const B = desc ? reverseRows(seg.basis) : seg.basis;
-    this.#B.set(order.map(power), colLabels, B.map((row) => row.map((x) => formatEntry(x))), colColors);
     setText(
       this.#caption,
-      `Segment ${seg.index + 1} of ${curve.segments}, t ∈ [${num(seg.t0, 3)}, ${num(seg.t1, 3)}], u = ${num(u, 3)}` +
-        (window ? "" : " — a global family: this segment's controls are the segment's own f, f′, … computed from every point"),
+      `Segment ${j + 1} of ${curve.segments}, t ∈ [${num(t0, 3)}, ${num(t1, 3)}], u = ${num(u, 3)}` +
+        (window ? "" : " — a global family: this segment's controls are its own f, f′, … computed from every point"),
     );
-    this.#P.set(colLabels, ["x", "y"], seg.controls.map((p) => [num(p[0]!, 3), num(p[1]!, 3)]), undefined);
+    this.#P.set(colLabels, ["x", "y"], controls.map((p) => [num(p[0]!, 3), num(p[1]!, 3)]), undefined);
+    const order = Array.from({ length: n }, (_, r) => (desc ? n - 1 - r : r));
+    // B, C and the mix change with the segment's matrix, not with the points: a drag rewrites only p and f(u).
+    const skey = [basis, window, piece.scale, desc, pal, c.family, c.constraints, inputOffsetKey(c), window ? "" : j];
+    if (!skey.every((x, i) => x === this.#staticKey[i])) {
+      this.#staticKey = skey;
+      this.#matrices(c, basis, window ?? null, colLabels, order, desc, n, k);
+    }
 
+    // f(u) = u · B · p, with numbers.
+    const uvec = order.map((r) => u ** r);
+    const w = Array.from({ length: k }, (_, i) => basis.reduce((s, row, r) => s + u ** r * row[i]!, 0));
+    const p = curve.point(t);
+    const f = this.#formulaLines;
+    setText(f[1]![1], `[${uvec.map((x) => num(x, 3)).join("  ")}]`);
+    setText(f[2]![1], `[${w.map((x) => num(x, 3)).join("  ")}]`);
+    setText(f[3]![0], `f(${num(u, 3)}) =`);
+    setText(f[3]![1], `(${num(p[0]!, 3)}, ${num(p[1]!, 3)})`);
+  }
+
+  #matrices(c: CurveState, basis: PolyCurve["pieces"][number]["basis"], window: readonly number[] | null, colLabels: string[], order: number[], desc: boolean, n: number, k: number): void {
+    const pal = this.#app.palette();
+    const colColors = colLabels.map((_, i) => (window ? controlColor(pal, Math.max(0, inputInfo(c, window[i]!).point)) : ""));
+    const B = desc ? reverseRows(basis) : basis;
+    this.#B.set(order.map(power), colLabels, B.map((row) => row.map((x) => formatEntry(x))), colColors);
     // C: the lab's own constraint matrix (with its mix), or B⁻¹ when B is square and invertible.
     let C: number[][] | null = null;
     let mix: number[][] | null = null;
@@ -164,7 +191,7 @@ export class MatrixPanel {
         C = null;
       }
     } else if (n === k) {
-      C = inverse(seg.basis);
+      C = inverse(basis);
     }
     const powers = order.map(power);
     if (C) {
@@ -181,17 +208,5 @@ export class MatrixPanel {
     }
     this.#mBox.hidden = !mix;
     if (mix) this.#M.set(colLabels, colLabels, mix.map((row) => row.map((x) => formatEntry(x))));
-
-    // f(u) = u · B · p, with numbers.
-    const uvec = order.map((r) => u ** r);
-    const w = Array.from({ length: k }, (_, i) => seg.basis.reduce((s, row, r) => s + u ** r * row[i]!, 0));
-    const p = curve.point(t);
-    const line = (label: string, text: string) => h("div", {}, h("span", { class: "cl-f-label" }, label), h("span", { class: "cl-mono" }, text));
-    this.#formula.replaceChildren(
-      line("f(u) =", "u · B · p"),
-      line("u =", `[${uvec.map((x) => num(x, 3)).join("  ")}]`),
-      line("u · B =", `[${w.map((x) => num(x, 3)).join("  ")}]`),
-      line(`f(${num(u, 3)}) =`, `(${num(p[0]!, 3)}, ${num(p[1]!, 3)})`),
-    );
   }
 }

@@ -5,6 +5,7 @@
  * undo/redo back to an earlier state costs no rebuild at all.
  */
 import { build, type Built } from "../state/build.js";
+import { rebuildMoved } from "../state/rebuild.js";
 import { canRedo, canUndo, commit, createHistory, redo, replace, seal, undo, type CommitOptions, type History } from "../state/history.js";
 import type { CurveState, Family, Scene } from "../state/scene.js";
 import type { PolyCurve } from "../lib/polynomial.js";
@@ -21,10 +22,17 @@ export interface Entry {
 const builds = new WeakMap<CurveState, Built>();
 const compareBuilds = new WeakMap<CurveState, Map<Family, Built>>();
 
-/** build(), memoized per state object. */
-export function built(state: CurveState): Built {
+/**
+ * build(), memoized per state object. With the state it replaces (`prev`, whose build is
+ * known), a move of points reuses the old segments (see rebuild.ts).
+ */
+export function built(state: CurveState, prev?: CurveState): Built {
   let b = builds.get(state);
-  if (!b) builds.set(state, (b = build(state)));
+  if (!b) {
+    const pb = prev ? builds.get(prev) : undefined;
+    b = (prev && pb && rebuildMoved(prev, pb, state)) || build(state);
+    builds.set(state, b);
+  }
   return b;
 }
 
@@ -66,7 +74,7 @@ export class Store {
     this.#entries = curves.map((state, i) => {
       const old = prev[i];
       if (old && old.state === state) return old;
-      const b = built(state);
+      const b = built(state, old?.state);
       const good = b.ok ? (b as Good) : (old?.good ?? null);
       return { state, built: b, good };
     });
