@@ -23,7 +23,7 @@ import { controlColor, curveColor, type Palette } from "../render/palette.js";
 import { drawTicks } from "../render/ticks.js";
 import { toScreen, toWorld, type Viewport } from "../render/viewport.js";
 import type { LabContext } from "./context.js";
-import { h, setText } from "./dom.js";
+import { h, nextId, setText } from "./dom.js";
 import { curveHandles, labVectors, moveHandle, type Handle } from "./handles.js";
 import { PointOverlay } from "./overlay.js";
 import type { Entry, Good } from "./store.js";
@@ -61,6 +61,8 @@ export class Editor {
   readonly #mode: "main" | "compare";
   readonly #hud: HTMLDivElement;
   readonly #legend: HTMLDivElement;
+  /** The continuity labels as text, for assistive technology (the canvas's description). */
+  readonly #joints: HTMLParagraphElement;
   readonly #title: HTMLDivElement | null;
   readonly #overlay: PointOverlay | null;
   readonly #pointers = new Map<number, { x: number; y: number; type: string }>();
@@ -74,18 +76,20 @@ export class Editor {
   constructor(app: LabContext, mode: "main" | "compare") {
     this.#app = app;
     this.#mode = mode;
+    const jid = nextId("cl-joints");
     this.canvas = h("canvas", {
       class: "cl-canvas",
       tabindex: mode === "main" ? 0 : -1,
       "aria-label": mode === "main" ? "Curve canvas" : "Comparison canvas",
-      "aria-describedby": null,
+      "aria-describedby": jid,
     });
     this.#ctx = this.canvas.getContext("2d")!;
     this.#hud = h("div", { class: "cl-hud", "aria-hidden": "true" });
     this.#legend = h("div", { class: "cl-legend", "aria-hidden": "true" });
     this.#title = mode === "compare" ? h("div", { class: "cl-view-title" }) : null;
+    this.#joints = h("p", { class: "cl-sr", id: jid });
     this.#overlay = mode === "main" ? new PointOverlay(app) : null;
-    this.el = h("div", { class: `cl-view cl-view-${mode}` }, this.canvas, this.#overlay?.el, this.#title, this.#hud, this.#legend);
+    this.el = h("div", { class: `cl-view cl-view-${mode}` }, this.canvas, this.#overlay?.el, this.#title, this.#hud, this.#legend, this.#joints);
     this.canvas.addEventListener("pointerdown", (e) => this.#down(e));
     this.canvas.addEventListener("pointermove", (e) => this.#move(e));
     this.canvas.addEventListener("pointerup", (e) => this.#up(e, false));
@@ -180,12 +184,16 @@ export class Editor {
     const pal = this.#app.palette();
     const ui = this.#app.ui;
     this.#grid(ctx, vp, pal);
+    // The view, for scripts and tests that map world units to the page.
+    const zs = String(vp.zoom);
+    if (this.canvas.dataset.zoom !== zs) this.canvas.dataset.zoom = zs;
     const list = this.#curves(scene);
     const sel = scene.selected;
     const selState = scene.curves[sel];
     // The other curves first, the selected one on top.
     const order = list.filter((c) => c.ci !== sel).concat(list.filter((c) => c.ci === sel));
     let hud = "";
+    const jointText: string[] = [];
     for (const { ci, state, good, entry } of order) {
       if (!state.visible) continue;
       const isSel = ci === sel;
@@ -214,7 +222,11 @@ export class Editor {
       drawCurve(ctx, vp, good.curve, { color, width: isSel ? 3 : 2.25, ...(ok ? {} : { dash: [8, 6] }) });
       if (scene.show.ticks && isSel) drawTicks(ctx, vp, good.curve, Math.min(48, 4 * good.curve.segments + 4), pal);
       const labelled = isSel || !selState || !samePoints(state.points, selState.points);
-      if (scene.show.continuity && labelled && ok) drawJointLabels(ctx, vp, jointLabels(good.curve, isClosed(state)), color, pal);
+      if (scene.show.continuity && labelled && ok) {
+        const labels = jointLabels(good.curve, isClosed(state));
+        drawJointLabels(ctx, vp, labels, color, pal);
+        if (labels.length) jointText.push(`Curve ${ci + 1} joints: ${labels.map((l) => `t = ${Number(l.t.toPrecision(6))} ${l.text}`).join("; ")}.`);
+      }
       if (!isSel && this.#mode === "main") drawPoints(ctx, vp, state.points, { fill: () => color, outline: pal.background, radius: 3.5, hollow: true });
     }
     if (selState?.visible) this.#drawSelected(ctx, vp, scene, pal, list.find((c) => c.ci === sel) ?? null);
@@ -227,6 +239,7 @@ export class Editor {
     }
     const e = list.find((c) => c.ci === sel)?.entry;
     if (!hud && e && !e.built.ok) hud = e.good ? "The last valid curve is shown (dashed): see the message by the curve settings" : "This curve cannot be drawn yet: see the message by the curve settings";
+    setText(this.#joints, jointText.sort().join(" "));
     setText(this.#hud, hud);
     this.#hud.hidden = hud === "";
     if (this.#title) setText(this.#title, scene.compare ? `Same points as ${FAMILY_LABELS[scene.compare]}` : "");
@@ -425,6 +438,8 @@ export class Editor {
     this.#app.inputMark();
     const [sx, sy] = this.#local(e);
     this.#pointers.set(e.pointerId, { x: sx, y: sy, type: e.pointerType });
+    // Keys (undo, zoom) go to the canvas after it is touched.
+    if (this.#mode === "main") this.canvas.focus({ preventScroll: true });
     try {
       this.canvas.setPointerCapture(e.pointerId);
     } catch {

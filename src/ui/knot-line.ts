@@ -1,7 +1,8 @@
 /**
  * The knot line under the canvas for B-splines (§6.2): every knot of the knot vector on a
  * parameter axis, repeated knots stacked (their multiplicity shown), the domain shaded.
- * Knots are dragged with the pointer or moved with the arrow keys; a click on the axis
+ * Knots are dragged with the pointer (to multiples of 0.05; Alt for any value) or moved with
+ * the arrow keys (0.1, Shift: 1); a click on the axis
  * inserts a knot there by Boehm's algorithm (one more control point, the same curve);
  * Delete removes the focused knot with a control point. Presets set the §6.3 ends.
  */
@@ -115,6 +116,7 @@ export class KnotLine {
         class: "cl-knot",
         "aria-label": `Knot ${i + 1} at ${num(k, 3)}${mult.get(k)! > 1 ? `, multiplicity ${mult.get(k)}` : ""}`,
         "data-k": i,
+        "data-value": k,
         disabled: !editable,
       });
       b.style.left = x(k);
@@ -156,7 +158,10 @@ export class KnotLine {
     if (!this.#drag || e.pointerId !== this.#drag.id) return;
     this.#app.inputMark();
     const store = this.#app.store;
-    store.commit(setKnot(store.scene, store.scene.selected, this.#drag.k, Number(this.#t(e.clientX).toPrecision(6))), { key: this.#drag.key });
+    // Knots land on multiples of 0.05 (hold Alt for any value), so the matrices keep short fractions.
+    const t = this.#t(e.clientX);
+    const v = e.altKey ? Number(t.toPrecision(6)) : Math.round(t * 20) / 20;
+    store.commit(setKnot(store.scene, store.scene.selected, this.#drag.k, v), { key: this.#drag.key });
   }
 
   #knotUp(): void {

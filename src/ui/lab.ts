@@ -275,7 +275,13 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
       if (!ctx.readonly) store.redo();
     }
   };
-  app.addEventListener("keydown", onKey);
+  // On a page of its own the app also takes the shortcuts when nothing in particular has focus.
+  const keyTarget: HTMLElement | Document = root instanceof ShadowRoot ? app : root.ownerDocument;
+  const onDocKey = (e: Event) => {
+    const t = e.target as Node;
+    if (t === app.ownerDocument.body || app.contains(t)) onKey(e as KeyboardEvent);
+  };
+  keyTarget.addEventListener("keydown", keyTarget === app ? (onKey as EventListener) : onDocKey);
   invalidate();
 
   return {
@@ -295,7 +301,7 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
       editor.destroy();
       compare.destroy();
       blending.destroy();
-      app.removeEventListener("keydown", onKey);
+      keyTarget.removeEventListener("keydown", keyTarget === app ? (onKey as EventListener) : onDocKey);
       app.remove();
       unadopt();
     },

@@ -14,7 +14,7 @@ import { gridStep } from "../render/grid.js";
 import { toScreen, type Viewport } from "../render/viewport.js";
 import type { LabContext } from "./context.js";
 import { h } from "./dom.js";
-import { moveHandle, type Handle } from "./handles.js";
+import { curveHandles, moveHandle, type Handle } from "./handles.js";
 
 /** Above this many controls, only the selected one is a tab stop. */
 const TAB_ALL = 32;
@@ -55,14 +55,16 @@ export class PointOverlay {
     const roving = handles.length > TAB_ALL;
     for (let k = 0; k < handles.length; k++) {
       const hd = handles[k]!, b = this.#buttons[k]!;
-      const [sx, sy] = toScreen(vp, hd.pos[0], hd.pos[1]);
-      if (this.#pos[2 * k] !== sx || this.#pos[2 * k + 1] !== sy) {
+      // Off-canvas controls sit at the canvas's edge, so that they stay focusable without
+      // scrolling the view's box (focusing one brings it into view, see #focus).
+      const [rx, ry] = toScreen(vp, hd.pos[0], hd.pos[1]);
+      const sx = Math.min(Math.max(rx, 0), vp.width), sy = Math.min(Math.max(ry, 0), vp.height);
+      if (this.#pos[2 * k] !== sx || this.#pos[2 * k + 1] !== sy || b.dataset.x !== String(hd.pos[0]) || b.dataset.y !== String(hd.pos[1])) {
         this.#pos[2 * k] = sx;
         this.#pos[2 * k + 1] = sy;
         b.style.transform = `translate(${sx.toFixed(1)}px, ${sy.toFixed(1)}px)`;
         b.dataset.x = String(hd.pos[0]);
         b.dataset.y = String(hd.pos[1]);
-        b.hidden = !(sx > -40 && sy > -40 && sx < vp.width + 40 && sy < vp.height + 40) && document.activeElement !== b;
       }
       const isSel = hd.kind !== "tangent" && hd.kind !== "velocity" && hd.kind !== "acceleration" && hd.index === scene.selectedPoint;
       const tab = this.#app.readonly ? -1 : roving ? (isSel || (scene.selectedPoint < 0 && k === 0) ? 0 : -1) : 0;
@@ -83,9 +85,8 @@ export class PointOverlay {
   focus(name: string): boolean {
     const b = this.#buttons.find((x) => x.getAttribute("aria-label") === name);
     if (!b) return false;
-    b.hidden = false;
     b.tabIndex = 0;
-    b.focus();
+    b.focus({ preventScroll: true });
     return true;
   }
 
@@ -102,7 +103,14 @@ export class PointOverlay {
     if (!t) return;
     const store = this.#app.store;
     const pi = t.hd.kind === "velocity" || t.hd.kind === "acceleration" ? store.scene.selectedPoint : t.hd.index;
-    store.replace(select(store.scene, store.scene.selected, pi));
+    let next = select(store.scene, store.scene.selected, pi);
+    // A control outside the canvas is brought into view when it gets the focus.
+    const vp = this.#app.mainViewport();
+    if (vp) {
+      const [sx, sy] = toScreen(vp, t.hd.pos[0], t.hd.pos[1]);
+      if (sx < 0 || sy < 0 || sx > vp.width || sy > vp.height) next = { ...next, view: { ...next.view, x: t.hd.pos[0], y: t.hd.pos[1] } };
+    }
+    store.replace(next);
     this.#app.setUi({ highlight: t.hd.input });
   }
 
@@ -110,10 +118,13 @@ export class PointOverlay {
     if (this.#app.readonly) return;
     const t = this.#target(e);
     if (!t) return;
-    const { hd } = t;
     const store = this.#app.store;
     const scene = store.scene;
     const ci = scene.selected;
+    // Keys can come faster than frames: take the handle from the scene as it is now.
+    const cur = scene.curves[ci];
+    const good = this.#app.store.entries()[ci]?.good?.curve ?? null;
+    const hd = (cur && curveHandles(cur, good).find((x) => x.kind === t.hd.kind && x.index === t.hd.index)) || t.hd;
     const vp = this.#app.mainViewport();
     const base = gridStep(vp?.zoom ?? scene.view.zoom) / 5;
     const step = base * (e.shiftKey ? 10 : 1);

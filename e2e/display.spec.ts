@@ -1,0 +1,105 @@
+import { expect, test } from "@playwright/test";
+import { drag, loadPreset, open, points, screenOf, settle, watchErrors } from "./helpers.js";
+
+test("the canvases are sharp on high-DPI screens (backing store × devicePixelRatio)", async ({ browser }) => {
+  const page = await browser.newPage({ deviceScaleFactor: 2 });
+  await open(page);
+  const sizes = await page.locator("canvas").evaluateAll((cs) => cs.filter((c) => (c as HTMLCanvasElement).clientWidth > 0).map((c) => [(c as HTMLCanvasElement).width, (c as HTMLCanvasElement).clientWidth]));
+  expect(sizes.length).toBeGreaterThanOrEqual(3);
+  for (const [w, cw] of sizes) expect(w).toBe(2 * cw!);
+  await page.close();
+});
+
+test("the theme follows the system and the toggle switches it", async ({ browser }) => {
+  const page = await browser.newPage({ colorScheme: "dark" });
+  await open(page);
+  const bg = () => page.locator(".cl-app").evaluate((el) => getComputedStyle(el).backgroundColor);
+  const dark = await bg();
+  await page.getByRole("button", { name: "Light theme" }).click();
+  await expect(page.locator(".cl-app")).toHaveAttribute("data-theme", "light");
+  const light = await bg();
+  expect(light).not.toBe(dark);
+  // The canvas is redrawn in the new palette.
+  const px = await page.locator(".cl-view-main canvas").evaluate((c) => Array.from((c as HTMLCanvasElement).getContext("2d")!.getImageData(5, 5, 1, 1).data));
+  expect(px[0]).toBeGreaterThan(200);
+  await page.getByRole("button", { name: "Dark theme" }).click();
+  await expect(page.locator(".cl-app")).toHaveAttribute("data-theme", "dark");
+  await page.close();
+});
+
+test("the app runs under Content-Security-Policy: default-src 'self'", async ({ page }) => {
+  const errors = watchErrors(page);
+  await page.route("**/*", async (route) => {
+    const res = await route.fetch();
+    const headers = { ...res.headers(), "content-security-policy": "default-src 'self'" };
+    await route.fulfill({ response: res, headers });
+  });
+  await page.addInitScript(() => {
+    (window as unknown as { __violations: string[] }).__violations = [];
+    document.addEventListener("securitypolicyviolation", (e) => (window as unknown as { __violations: string[] }).__violations.push(`${e.violatedDirective} ${e.blockedURI}`));
+  });
+  await open(page);
+  await loadPreset(page, "fig7-de-casteljau");
+  await settle(page);
+  expect(await page.evaluate(() => (window as unknown as { __violations: string[] }).__violations)).toEqual([]);
+  // The dev server's live-reload socket does not survive the rewritten responses; it is no part of the app.
+  expect(errors.filter((e) => !e.includes("WebSocket"))).toEqual([]);
+});
+
+test("touch: a finger drags a point, two fingers pinch-zoom the view", async ({ browser }) => {
+  const context = await browser.newContext({ hasTouch: true, viewport: { width: 1024, height: 768 } });
+  const page = await context.newPage();
+  await open(page);
+  const cdp = await context.newCDPSession(page);
+  const touch = (type: "touchStart" | "touchMove" | "touchEnd", pts: { x: number; y: number }[]) => cdp.send("Input.dispatchTouchEvent", { type, touchPoints: pts.map((p, id) => ({ x: p.x, y: p.y, id })) });
+  const before = await points(page);
+  const a = await screenOf(page, "Control point 2");
+  await touch("touchStart", [a]);
+  for (let k = 1; k <= 5; k++) await touch("touchMove", [{ x: a.x + 8 * k, y: a.y + 6 * k }]);
+  await touch("touchEnd", []);
+  const after = await points(page);
+  expect(after[1]).not.toEqual(before[1]);
+  expect(after.filter((_, i) => i !== 1)).toEqual(before.filter((_, i) => i !== 1));
+  // Pinch: two fingers on the background move apart.
+  const canvas = page.locator(".cl-view-main canvas");
+  const zoom0 = Number(await canvas.getAttribute("data-zoom"));
+  const box = (await page.locator(".cl-view-main canvas").boundingBox())!;
+  const c = { x: box.x + box.width / 2, y: box.y + box.height - 40 };
+  await touch("touchStart", [{ x: c.x - 60, y: c.y }, { x: c.x + 60, y: c.y }]);
+  for (let k = 1; k <= 6; k++) await touch("touchMove", [{ x: c.x - 60 - 5 * k, y: c.y }, { x: c.x + 60 + 5 * k, y: c.y }]);
+  await settle(page);
+  await touch("touchMove", [{ x: c.x - 90, y: c.y }, { x: c.x + 90, y: c.y }]);
+  await settle(page);
+  await touch("touchEnd", []);
+  // The fingers went from 120 px apart to 180 px: the view zoomed by 1.5.
+  expect(Number(await canvas.getAttribute("data-zoom")) / zoom0).toBeCloseTo(1.5, 6);
+  // Lifting the fingers ends the pinch: one finger alone pans again.
+  await context.close();
+});
+
+test("locality: while a point is dragged the changed segments are counted, local beside global", async ({ page }) => {
+  await open(page);
+  await loadPreset(page, "locality");
+  const a = await screenOf(page, "Control point 1");
+  await page.mouse.move(a.x, a.y);
+  await page.mouse.down();
+  await page.mouse.move(a.x + 20, a.y - 30, { steps: 4 });
+  await settle(page);
+  // Catmull-Rom with natural ends: the first point reaches the first two of five segments;
+  // the natural spline changes all five.
+  await expect(page.locator(".cl-view-main .cl-hud")).toHaveText("Moving point 1 changed 2 of 5 segments");
+  await expect(page.locator(".cl-view-compare .cl-hud")).toHaveText("Moving point 1 changed 5 of 5 segments");
+  await page.mouse.up();
+  await settle(page);
+  await expect(page.locator(".cl-view-main .cl-hud")).toBeHidden();
+});
+
+test("a drag leaves performance marks in input/drawn pairs for the benchmark", async ({ page }) => {
+  await open(page);
+  await page.evaluate(() => performance.clearMarks());
+  const a = await screenOf(page, "Control point 4");
+  await drag(page, a, { x: a.x + 30, y: a.y - 30 }, 10);
+  const names = await page.evaluate(() => performance.getEntriesByType("mark").map((m) => m.name).filter((n) => n.startsWith("curvelab:")));
+  expect(names.length).toBeGreaterThanOrEqual(4);
+  names.forEach((n, i) => expect(n).toBe(i % 2 === 0 ? "curvelab:input" : "curvelab:drawn"));
+});
