@@ -48,7 +48,7 @@ test.describe("the constraint lab", () => {
     await page.getByRole("button", { name: "Undo" }).click();
     await settle(page);
     await expect(alert).toBeHidden();
-    expect(await page.getByRole("group", { name: "Control p1" }).getByRole("spinbutton").inputValue()).toBe("0.333333");
+    expect(await page.getByRole("group", { name: "Control p1" }).getByRole("spinbutton").inputValue()).toBe("0.3333");
     expect(await basisCells(page)).toEqual(valid);
     expect(await page.locator(".cl-view-main canvas").screenshot()).toEqual(canvas);
   });

@@ -21,7 +21,7 @@ export interface BlendingData {
   readonly domain: readonly [number, number];
   /** input → runs of [t0, y0, t1, y1, …]. */
   readonly runs: ReadonlyMap<number, readonly Float64Array[]>;
-  /** The sum of all functions, as runs. */
+  /** The sum of the position inputs' functions (vectors such as tangents are left out), as runs. */
   readonly sum: readonly Float64Array[];
   readonly yMin: number;
   readonly yMax: number;
@@ -72,7 +72,7 @@ class RunBuilder {
 }
 
 /** Samples of the blending functions for a plot `pixels` CSS pixels wide. */
-export function blendingData(curve: PolyCurve, pixels: number, extent: BSplineExtent | null = null): BlendingData {
+export function blendingData(curve: PolyCurve, pixels: number, extent: BSplineExtent | null = null, inSum: (input: number) => boolean = () => true): BlendingData {
   const [d0, d1] = curve.domain;
   const knots = extent?.knots ?? null;
   const x0 = knots ? Math.min(knots[0]!, d0) : d0;
@@ -98,8 +98,8 @@ export function blendingData(curve: PolyCurve, pixels: number, extent: BSplineEx
         let sum = 0;
         for (let i = first; i <= last; i++) {
           const y = bsplineBasis(k, d, i, te);
-          sum += y;
           const input = extent.inputOf(i);
+          if (inSum(input)) sum += y;
           rb.push(input, t, y, q === 0 && !rb.endsAt(input, t));
         }
         rb.pushSum(t, sum);
@@ -124,7 +124,7 @@ export function blendingData(curve: PolyCurve, pixels: number, extent: BSplineEx
           let v = 0;
           for (let r = rows - 1; r >= 0; r--) v = v * u + p.basis[r]![i]!;
           v *= p.scale ? p.scale[i]! : 1;
-          sum += v;
+          if (inSum(p.window![i]!)) sum += v;
           rb.push(p.window![i]!, t, v, q === 0 && !cont[i]);
         }
         rb.pushSum(t, sum);
@@ -137,7 +137,7 @@ export function blendingData(curve: PolyCurve, pixels: number, extent: BSplineEx
       const w = curve.weights(t);
       let sum = 0;
       for (let j = 0; j < w.length; j++) {
-        sum += w[j]!;
+        if (inSum(j)) sum += w[j]!;
         rb.push(j, t, w[j]!, q === 0);
       }
       rb.pushSum(t, sum);

@@ -19,11 +19,11 @@ function tick(ctx: CanvasRenderingContext2D, vp: Viewport, p: readonly number[],
 export function drawTicks(ctx: CanvasRenderingContext2D, vp: Viewport, curve: Curve, count: number, pal: Palette): void {
   const [t0, t1] = curve.domain;
   screenTransform(ctx, vp);
-  ctx.lineWidth = 2;
+  ctx.lineWidth = 2.5;
   ctx.beginPath();
   for (let k = 0; k <= count; k++) {
     const t = t0 + ((t1 - t0) * k) / count;
-    tick(ctx, vp, curve.point(t), curve.derivative(t), 1, 10);
+    tick(ctx, vp, curve.point(t), curve.derivative(t), 1, 14);
   }
   ctx.strokeStyle = pal.tickT;
   ctx.stroke();
@@ -39,7 +39,7 @@ export function drawTicks(ctx: CanvasRenderingContext2D, vp: Viewport, curve: Cu
     const p = [s[k * dim]!, s[k * dim + 1]!];
     const a = Math.max(0, k - 1), b = Math.min(count, k + 1);
     const d = [s[b * dim]! - s[a * dim]!, s[b * dim + 1]! - s[a * dim + 1]!];
-    tick(ctx, vp, p, d, -1, 10);
+    tick(ctx, vp, p, d, -1, 14);
   }
   ctx.strokeStyle = pal.tickS;
   ctx.stroke();

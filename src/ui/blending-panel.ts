@@ -28,6 +28,8 @@ function basisDeps(c: CurveState, good: Good): unknown[] {
   return [c.family, c.points.length, c.order, c.bsplineEnds, c.knots, c.tension, c.ends, c.tcb, c.degree, c.naturalEnds, good.knots?.length ?? 0, good.curve.segments];
 }
 
+const hasVectors = (c: CurveState) => c.family === "hermite" || c.family === "naturalChain" || (c.family === "constraints" && c.constraints.some((r) => r.derivative > 0) && !c.constraints.some((r) => r.mix));
+
 const same = (a: readonly unknown[], b: readonly unknown[]) => a.length === b.length && a.every((x, i) => x === b[i]);
 
 export class BlendingPanel {
@@ -123,7 +125,9 @@ export class BlendingPanel {
     const deps = [...basisDeps(c, good), this.#layout.width, this.#layout.dpr, pal];
     if (!same(deps, this.#deps) || !this.#data) {
       this.#deps = deps;
-      this.#data = blendingData(good.curve, this.#layout.width - this.#layout.left - this.#layout.right, this.#extent(c, good));
+      // Partition of unity concerns the points; tangent and other vector inputs are not in the sum.
+      const inSum = (i: number) => { const k = inputInfo(c, i).kind; return k === "point" || k === "phantom"; };
+      this.#data = blendingData(good.curve, this.#layout.width - this.#layout.left - this.#layout.right, this.#extent(c, good), inSum);
       const ctx = this.#base.getContext("2d")!;
       drawBlendingBase(ctx, this.#layout, this.#data, (i) => inputStyle(c, i, pal), pal);
       this.#overKey = [];
@@ -132,7 +136,11 @@ export class BlendingPanel {
       setText(
         this.#note,
         [
-          outside ? `Shaded: the domain [${num(d.domain[0])}, ${num(d.domain[1])}], where the curve lives; outside it fewer than ${c.order} functions overlap and the sum (dashed) drops below 1.` : "Dashed: the sum of all functions.",
+          outside
+            ? `Shaded: the domain [${num(d.domain[0])}, ${num(d.domain[1])}], where the curve lives; outside it fewer than ${c.order} functions overlap and the sum (dashed) drops below 1.`
+            : hasVectors(c)
+              ? "Dashed lines: the functions of vector inputs (tangents). Black dashes: the sum of the points' functions."
+              : "Dashed: the sum of all functions.",
           d.clipped ? "Values beyond the plot are clipped." : "",
         ].join(" "),
       );
@@ -174,14 +182,14 @@ export class BlendingPanel {
     const c = this.#state;
     if (!c) return;
     const pal = this.#app.palette();
-    const sum = values.reduce((s, [, v]) => s + v, 0);
+    const sum = values.reduce((s, [i, v]) => { const k = inputInfo(c, i).kind; return k === "point" || k === "phantom" ? s + v : s; }, 0);
     const shown = values.length > 8 ? values.slice().sort((x, y) => Math.abs(y[1]) - Math.abs(x[1])).slice(0, 8).sort((x, y) => x[0] - y[0]) : values;
     const items = shown.map(([i, v]) => {
       const sw = h("span", { class: "cl-swatch" });
       sw.style.background = inputStyle(c, i, pal).color;
       return h("span", { class: "cl-chip" }, sw, `${inputInfo(c, i).label} ${num(v, 3)}`);
     });
-    this.#readout.replaceChildren(h("span", { class: "cl-chip cl-chip-t" }, `${hovering ? "at" : "cursor"} t = ${num(t, 3)}`), ...items, h("span", { class: "cl-chip" }, `Σ ${num(sum, 3)}`));
+    this.#readout.replaceChildren(h("span", { class: "cl-chip cl-chip-t" }, `${hovering ? "at" : "cursor"} t = ${num(t, 3)}`), ...items, h("span", { class: "cl-chip" }, `Σ points ${num(sum, 3)}`));
   }
 
   #hover(e: PointerEvent): void {

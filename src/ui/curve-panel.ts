@@ -75,7 +75,8 @@ export class CurvePanel {
     setText(this.#heading, `Curve ${ci + 1}`);
     const e = this.#app.store.entries()[ci];
     const msg = e && !e.built.ok ? e.built.error : "";
-    setText(this.#error, msg ? `${msg}.${e?.good ? " The last valid curve is still shown." : ""}` : "");
+    const stop = /[.!?]$/.test(msg) ? "" : ".";
+    setText(this.#error, msg ? `${msg}${stop}${e?.good ? " The last valid curve is still shown." : ""}` : "");
     this.#error.hidden = !msg;
   }
 
@@ -140,7 +141,7 @@ export class CurvePanel {
       case "bezier": {
         const out = h("output", { class: "cl-out" }, String(c.points.length - 1));
         const btn = h("button", { type: "button", class: "cl-btn", disabled: app.readonly || c.points.length > LIMITS.degree, onclick: () => store.commit(elevate(store.scene, ci)) }, "Elevate degree");
-        rows.push(h("div", { class: "cl-field" }, h("span", { class: "cl-label" }, "Bézier degree"), out, btn));
+        rows.push(h("div", { class: "cl-field cl-field-action" }, h("span", { class: "cl-label" }, "Bézier degree"), out, btn));
         break;
       }
       case "bezierSpline": {

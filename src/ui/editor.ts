@@ -7,7 +7,7 @@
  * curve's points under another family beside the main one (§4.2, Figure 3) and edits the
  * same points.
  */
-import { sample } from "../lib/index.js";
+import { arcLength, sample } from "../lib/index.js";
 import type { PolyCurve } from "../lib/polynomial.js";
 import { movePoints, select, setView } from "../state/actions.js";
 import { insertAt, projectOnEdge, type InsertTarget } from "../state/insert.js";
@@ -23,7 +23,7 @@ import { controlColor, curveColor, type Palette } from "../render/palette.js";
 import { drawTicks } from "../render/ticks.js";
 import { toScreen, toWorld, type Viewport } from "../render/viewport.js";
 import type { LabContext } from "./context.js";
-import { h, nextId, setText } from "./dom.js";
+import { h, nextId, num, setText } from "./dom.js";
 import { curveHandles, labVectors, moveHandle, type Handle } from "./handles.js";
 import { PointOverlay } from "./overlay.js";
 import type { Entry, Good } from "./store.js";
@@ -220,8 +220,10 @@ export class Editor {
       }
       if (scene.show.comb) drawComb(ctx, vp, good.curve, 24, 1, pal.comb);
       drawCurve(ctx, vp, good.curve, { color, width: isSel ? 3 : 2.25, ...(ok ? {} : { dash: [8, 6] }) });
-      if (scene.show.ticks && isSel) drawTicks(ctx, vp, good.curve, Math.min(48, 4 * good.curve.segments + 4), pal);
-      const labelled = isSel || !selState || !samePoints(state.points, selState.points);
+      if (scene.show.ticks && isSel) drawTicks(ctx, vp, good.curve, Math.min(48, Math.max(12, 4 * good.curve.segments)), pal);
+      // Other curves are labelled when they have one or two joints (Figure 2) and do not share
+      // the selected curve's points (their labels would sit on top of each other).
+      const labelled = isSel || ((!selState || !samePoints(state.points, selState.points)) && good.curve.joints.length <= 4);
       if (scene.show.continuity && labelled && ok) {
         const labels = jointLabels(good.curve, isClosed(state));
         drawJointLabels(ctx, vp, labels, color, pal);
@@ -266,13 +268,24 @@ export class Editor {
 
   #drawLegend(scene: Scene): void {
     const items: [string, string][] = [];
-    if (scene.show.ticks) items.push(["cl-swatch-t", "equal steps of t"], ["cl-swatch-s", "equal arc length"]);
+    if (scene.show.ticks) {
+      items.push(["cl-swatch-t", "equal steps of t"], ["cl-swatch-s", "equal arc length"]);
+      const good = this.#mode === "main" ? this.#app.store.entries()[scene.selected]?.good : this.#app.store.compare()?.good;
+      if (good) {
+        try {
+          // Equation 1 corrected: the length is ∫|f′|, not ∫|f′|².
+          items.push(["", `length ∫|f′| dt = ${num(arcLength(good.curve), 3)}`]);
+        } catch {
+          /* a curve the integrator refuses gets no length */
+        }
+      }
+    }
     if (scene.show.comb) items.push(["cl-swatch-comb", "curvature comb"]);
     if (this.#app.ui.drag) items.push(["cl-swatch-change", "changed segments"]);
     const key = items.map((i) => i[1]).join("|");
     if (this.#legend.dataset.key === key) return;
     this.#legend.dataset.key = key;
-    this.#legend.replaceChildren(...items.map(([cls, text]) => h("span", { class: "cl-legend-item" }, h("span", { class: `cl-swatch ${cls}` }), text)));
+    this.#legend.replaceChildren(...items.map(([cls, text]) => h("span", { class: "cl-legend-item" }, cls ? h("span", { class: `cl-swatch ${cls}` }) : null, text)));
     this.#legend.hidden = items.length === 0;
   }
 

@@ -5,7 +5,7 @@
  * the canvas. A singular choice is explained (which constraint depends on which) and the last
  * valid segment stays.
  */
-import { constraintLabel } from "../lib/index.js";
+import { constraintLabel, formatEntry } from "../lib/index.js";
 import { defaultLabRows, setFamily, setLabDegree, setLabRow, updateCurve } from "../state/actions.js";
 import { PRESETS } from "../state/presets.js";
 import { LIMITS, type CurveState, type Scene } from "../state/scene.js";
@@ -34,7 +34,7 @@ export function mixText(mix: readonly number[]): string {
   return terms
     .map(([w, j], k) => {
       const a = Math.abs(w);
-      const coef = a === 1 ? "" : `${Number(a.toPrecision(4))}·`;
+      const coef = a === 1 ? "" : `${formatEntry(a)}·`;
       const sign = w < 0 ? (k === 0 ? "−" : " − ") : k === 0 ? "" : " + ";
       return `${sign}${coef}p${sub(j)}`;
     })
@@ -76,10 +76,11 @@ export class LabPanel {
       const row = this.#rows[i];
       if (!row) return;
       if (row.meaning.value !== String(r.derivative)) row.meaning.value = String(r.derivative);
-      if (document.activeElement !== row.u && Number(row.u.value) !== r.u) row.u.value = String(Number(r.u.toPrecision(6)));
+      const shown = String(Number(r.u.toPrecision(4)));
+      if (document.activeElement !== row.u && row.u.value !== shown && Number(row.u.value) !== r.u) row.u.value = shown;
       row.combo.checked = !!r.mix;
       row.mixRow.hidden = !r.mix;
-      if (r.mix && document.activeElement !== row.mix) row.mix.value = r.mix.map((x) => Number(x.toPrecision(6))).join(", ");
+      if (r.mix && document.activeElement !== row.mix) row.mix.value = r.mix.map((x) => formatEntry(x).replace("−", "-")).join(", ");
       setText(row.text, `${constraintLabel({ u: r.u, derivative: r.derivative })} = ${r.mix ? mixText(r.mix) : `p${sub(i)}`}`);
     });
     const e = this.#app.store.entries()[ci];
@@ -129,7 +130,7 @@ export class LabPanel {
       const meaning = h("select", { id: mid, disabled: ro }, ...Array.from({ length: m }, (_, d) => h("option", { value: String(d) }, derivName(d))));
       meaning.value = String(r.derivative);
       meaning.addEventListener("change", () => store.commit(setLabRow(store.scene, ci, i, { derivative: Number(meaning.value) })));
-      const u = h("input", { id: uid, type: "number", step: "0.05", value: String(r.u), disabled: ro, class: "cl-num" });
+      const u = h("input", { id: uid, type: "number", step: "0.05", value: String(Number(r.u.toPrecision(4))), disabled: ro, class: "cl-num" });
       u.addEventListener("input", () => {
         const v = Number(u.value);
         if (u.value.trim() !== "" && Number.isFinite(v)) store.commit(setLabRow(store.scene, ci, i, { u: v }), { key: `lab-u:${ci}:${i}` });
@@ -140,7 +141,7 @@ export class LabPanel {
         const unit = Array.from({ length: m }, (_, j) => (j === i ? 1 : 0));
         store.commit(setLabRow(store.scene, ci, i, { mix: combo.checked ? unit : null }));
       });
-      const mix = h("input", { id: xid, type: "text", value: r.mix ? r.mix.join(", ") : "", placeholder: "e.g. −3, 3, 0, 0", disabled: ro, class: "cl-mix", spellcheck: "false" });
+      const mix = h("input", { id: xid, type: "text", value: r.mix ? r.mix.map((x) => formatEntry(x).replace("−", "-")).join(", ") : "", placeholder: "e.g. −3, 3, 0, 0", disabled: ro, class: "cl-mix", spellcheck: "false" });
       mix.addEventListener("input", () => {
         const v = parseMix(mix.value);
         mix.setAttribute("aria-invalid", v && v.length === m ? "false" : "true");

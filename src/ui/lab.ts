@@ -126,8 +126,9 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
       if (!p) return;
       ui.playing = false;
       store.commit(p.scene(), { whole: true });
+      // The preset's view was chosen for some canvas; frame it for this one.
       fitIn = 3;
-      fitMode = "clipped";
+      fitMode = "always";
       ctx.announce(`Loaded ${p.title}`);
     },
   };

@@ -193,14 +193,13 @@ export class MatrixPanel {
     } else if (n === k) {
       C = inverse(basis);
     }
-    const powers = order.map(power);
     if (C) {
       // Columns of C multiply a₀ … aₙ, so the descending order reverses them.
       const cols = desc ? C.map((row) => row.slice().reverse()) : C;
-      this.#C.set(colLabels.length === n ? colLabels : C.map((_, i) => `p${sub(i)}`), powers.map((p) => `·${p === "1" ? "a₀" : p}`), cols.map((row) => row.map((x) => formatEntry(x))));
+      this.#C.set(colLabels.length === n ? colLabels : C.map((_, i) => `p${sub(i)}`), order.map((r) => `a${sub(r)}`), cols.map((row) => row.map((x) => formatEntry(x))));
       this.#C.el.hidden = false;
       setText(this.#cTitle, mix ? "Constraint matrix C (B = C⁻¹ · M)" : "Constraint matrix C = B⁻¹");
-      setText(this.#cNote, "Row i says what control i is in terms of the coefficients: p = C · a.");
+      setText(this.#cNote, "Row i says what control i is in terms of the power coefficients: p = C · a, with f(u) = Σ aᵣ uʳ.");
     } else {
       this.#C.el.hidden = true;
       setText(this.#cTitle, "Constraint matrix C");
