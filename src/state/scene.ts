@@ -192,18 +192,36 @@ export const LIMITS = Object.freeze({
   alpha: 2,
   zoomMin: 1e-3,
   zoomMax: 1e5,
-  /** Characters of a URL hash accepted for decoding. */
-  hash: 200_000,
+  /**
+   * Characters of a URL hash accepted for decoding. The largest scene the other limits allow
+   * encodes to about 460 000 characters (docs/state-format.md), so every valid scene fits.
+   */
+  hash: 500_000,
 });
+
+/**
+ * A deep copy of plain scene data (arrays, plain objects, primitives). Written out rather than
+ * `structuredClone`, which is a host API outside the ES2022 library this module is built with.
+ */
+function copy<T>(value: T): T {
+  if (Array.isArray(value)) return value.map(copy) as T;
+  if (typeof value === "object" && value !== null) {
+    const out: Record<string, unknown> = {};
+    // "__proto__" as a key would set the copy's prototype instead of a field.
+    for (const [k, v] of Object.entries(value)) if (k !== "__proto__") out[k] = copy(v);
+    return out as T;
+  }
+  return value;
+}
 
 /** A curve with every default filled in. */
 export function makeCurveState(family: Family, points: Vec[], settings: Partial<CurveState> = {}): CurveState {
-  const d = structuredClone(CURVE_DEFAULTS) as Omit<CurveState, "points" | "family">;
-  return { ...d, ...structuredClone(settings), family, points: points.map((p) => [p[0], p[1]] as Vec) };
+  const d = copy(CURVE_DEFAULTS) as Omit<CurveState, "points" | "family">;
+  return { ...d, ...copy(settings), family, points: points.map((p) => [p[0], p[1]] as Vec) };
 }
 
 /** A scene with every default filled in. */
 export function makeScene(curves: CurveState[], settings: Partial<Omit<Scene, "curves" | "version">> = {}): Scene {
-  const d = structuredClone(SCENE_DEFAULTS) as Omit<Scene, "curves">;
-  return { ...d, ...structuredClone(settings), version: 1, curves };
+  const d = copy(SCENE_DEFAULTS) as Omit<Scene, "curves">;
+  return { ...d, ...copy(settings), version: 1, curves };
 }
