@@ -110,14 +110,12 @@ function bool(v: unknown, what: string, fallback: boolean, w: Warnings): boolean
   return fallback;
 }
 
-/** Counts problems over a list, so a list of a thousand bad numbers gives one message. */
+/** Counts values clamped over a list, so a list of a thousand huge numbers gives one message. */
 class Tally {
   constructor(readonly bound: number) {}
   clamped = 0;
-  invalid = 0;
-  report(what: string, w: Warnings, invalidFate: string): void {
+  report(what: string, w: Warnings): void {
     if (this.clamped > 0) w.add(`${what}: ${plural(this.clamped, "value was", "values were")} out of range and clamped to ±${this.bound}.`);
-    if (this.invalid > 0) w.add(`${what}: ${plural(this.invalid, "entry was", "entries were")} not ${invalidFate}.`);
   }
 }
 
@@ -196,9 +194,13 @@ function repairPoints(v: unknown, where: string, w: Warnings): { points: Vec[]; 
     if (q) {
       points.push(q);
       kept.push(i);
-    } else tally.invalid++;
+    }
   });
-  tally.report(`${where}, points`, w, "points [x, y] with finite numbers and were left out");
+  tally.report(`${where}, points`, w);
+  const bad = raw.length - points.length;
+  if (bad > 0) {
+    w.add(`${where}, points: ${bad === 1 ? "1 entry is not a pair of numbers [x, y] and was" : `${bad} entries are not pairs of numbers [x, y] and were`} left out.`);
+  }
   return { points, n0: raw.length, kept };
 }
 
@@ -225,7 +227,7 @@ function repairKnots(v: unknown, where: string, n: number, order: number, w: War
       return undefined;
     }
   }
-  tally.report(`${where}, knots`, w, "numbers");
+  tally.report(`${where}, knots`, w);
   return knots;
 }
 
@@ -264,7 +266,7 @@ function repairConstraints(v: unknown, where: string, w: Warnings): LabConstrain
       w.add(`${what}: its mix holds something that is not a number; it was removed.`);
       return;
     }
-    tally.report(`${what}, mix`, w, "numbers");
+    tally.report(`${what}, mix`, w);
     row.mix = mix as number[];
   });
   return rows;
@@ -308,17 +310,17 @@ function repairCurve(v: unknown, index: number, w: Warnings): CurveState | undef
   const tcbT = perPoint(own(tcb, "t"), `${where}: TCB tension`, n0, kept, tcbEntry, tension, w);
   const tcbC = perPoint(own(tcb, "c"), `${where}: TCB continuity`, n0, kept, tcbEntry, 0, w);
   const tcbB = perPoint(own(tcb, "b"), `${where}: TCB bias`, n0, kept, tcbEntry, 0, w);
-  tcbTally.report(`${where}, TCB values`, w, "numbers");
+  tcbTally.report(`${where}, TCB values`, w);
   const tangentTally = new Tally(LIMITS.coordinate);
   const tangents = perPoint(own(v, "tangents"), `${where}: Hermite tangents`, n0, kept, (x) => vec(x, tangentTally), [1, 0] as Vec, w);
-  tangentTally.report(`${where}, tangents`, w, "numbers");
+  tangentTally.report(`${where}, tangents`, w);
   const startVec = (key: "velocity" | "acceleration", label: string): Vec => {
     const x = own(v, key);
     const fallback: Vec = [D[key][0], D[key][1]];
     if (x === undefined) return fallback;
     const t = new Tally(LIMITS.coordinate);
     const p = vec(x, t);
-    t.report(`${where}: ${label}`, w, "numbers");
+    t.report(`${where}: ${label}`, w);
     if (p) return p;
     w.add(`${where}: ${label} is ${describe(x)}, not a vector [x, y]; using the default.`);
     return fallback;
