@@ -49,7 +49,8 @@ describe("docs/state-format.md", () => {
 
   it("lists every family code", () => {
     const table = rows(section("Curve fields")).filter((r) => r.length === 4 && /^`[a-z]`$/.test(r[0]!));
-    const listed = new Map(table.flatMap((r) => [[r[0]!, r[1]!], [r[2]!, r[3]!]]).map(([c, f]) => [c.replace(/`/g, ""), f.split(" ")[0]!]));
+    const pairs = table.flatMap((r): [string, string][] => [[r[0]!, r[1]!], [r[2]!, r[3]!]]);
+    const listed = new Map(pairs.map(([code, family]) => [code.replace(/`/g, ""), family.split(" ")[0]!]));
     for (const f of FAMILIES) expect(listed.get(FAMILY_CODES[f]), f).toBe(f);
     expect(listed.size).toBe(FAMILIES.length);
   });
