@@ -151,9 +151,10 @@ function plural(n: number, one: string, many = `${one}s`): string {
 /**
  * A per-point list (TCB values, Hermite tangents) lined up with the repaired points: it must be
  * empty (use the curve-wide default) or have one entry per point. Entries of dropped points are
- * dropped with them; a list of another length is cut or padded with `fill`, with a warning.
+ * dropped with them; a list of another length is cut or padded with `fill()` (a fresh value
+ * each time, so that no two entries share an array), with a warning.
  */
-function perPoint<T>(v: unknown, what: string, n0: number, kept: readonly number[], entry: (x: unknown) => T | undefined, fill: T, w: Warnings): T[] {
+function perPoint<T>(v: unknown, what: string, n0: number, kept: readonly number[], entry: (x: unknown) => T | undefined, fill: () => T, w: Warnings): T[] {
   if (v === undefined) return [];
   if (!Array.isArray(v)) {
     w.add(`${what} is ${describe(v)}, not a list; it was reset.`);
@@ -166,13 +167,13 @@ function perPoint<T>(v: unknown, what: string, n0: number, kept: readonly number
   const fix = (x: unknown): T => {
     const e = entry(x);
     if (e === undefined) bad++;
-    return e === undefined ? fill : e;
+    return e === undefined ? fill() : e;
   };
   let out: T[];
   if (v.length === n0) out = kept.map((k) => fix(raw[k]));
   else {
     const have = Math.min(v.length, n);
-    out = Array.from({ length: n }, (_, i) => (i < have ? fix(raw[i]) : fill));
+    out = Array.from({ length: n }, (_, i) => (i < have ? fix(raw[i]) : fill()));
     w.add(`${what} has ${plural(v.length, "entry", "entries")} for ${plural(n, "point")}; ${v.length > n ? "the extra ones were dropped" : "the missing ones use the default"}.`);
   }
   if (bad > 0) w.add(`${what}: ${plural(bad, "entry was", "entries were")} unreadable and use the default.`);
@@ -307,12 +308,12 @@ function repairCurve(v: unknown, index: number, w: Warnings): CurveState | undef
   if (tcbRaw !== undefined && !isRecord(tcbRaw)) w.add(`${where}: the TCB settings are ${describe(tcbRaw)}, not an object; they were reset.`);
   const tcbTally = new Tally(LIMITS.tension);
   const tcbEntry = (x: unknown) => bounded(x, tcbTally);
-  const tcbT = perPoint(own(tcb, "t"), `${where}: TCB tension`, n0, kept, tcbEntry, tension, w);
-  const tcbC = perPoint(own(tcb, "c"), `${where}: TCB continuity`, n0, kept, tcbEntry, 0, w);
-  const tcbB = perPoint(own(tcb, "b"), `${where}: TCB bias`, n0, kept, tcbEntry, 0, w);
+  const tcbT = perPoint(own(tcb, "t"), `${where}: TCB tension`, n0, kept, tcbEntry, () => tension, w);
+  const tcbC = perPoint(own(tcb, "c"), `${where}: TCB continuity`, n0, kept, tcbEntry, () => 0, w);
+  const tcbB = perPoint(own(tcb, "b"), `${where}: TCB bias`, n0, kept, tcbEntry, () => 0, w);
   tcbTally.report(`${where}, TCB values`, w);
   const tangentTally = new Tally(LIMITS.coordinate);
-  const tangents = perPoint(own(v, "tangents"), `${where}: Hermite tangents`, n0, kept, (x) => vec(x, tangentTally), [1, 0] as Vec, w);
+  const tangents = perPoint(own(v, "tangents"), `${where}: Hermite tangents`, n0, kept, (x) => vec(x, tangentTally), (): Vec => [1, 0], w);
   tangentTally.report(`${where}, tangents`, w);
   const startVec = (key: "velocity" | "acceleration", label: string): Vec => {
     const x = own(v, key);

@@ -145,6 +145,7 @@ describe("repairScene", () => {
     it("Hermite tangents pad with (1, 0), the builder's default", () => {
       const { scene, warnings } = repaired({ curves: [{ family: "hermite", points: [[0, 0], [1, 1], [2, 0]], tangents: [[0, 3]] }] });
       expect(scene.curves[0]!.tangents).toEqual([[0, 3], [1, 0], [1, 0]]);
+      expect(scene.curves[0]!.tangents[1]).not.toBe(scene.curves[0]!.tangents[2]);
       expect(warnings).toEqual(["Curve 1: Hermite tangents has 1 entry for 3 points; the missing ones use the default."]);
     });
 
