@@ -103,3 +103,54 @@ test("a drag leaves performance marks in input/drawn pairs for the benchmark", a
   expect(names.length).toBeGreaterThanOrEqual(4);
   names.forEach((n, i) => expect(n).toBe(i % 2 === 0 ? "curvelab:input" : "curvelab:drawn"));
 });
+
+test("mountLab works inside a shadow root, and read-only mounts refuse edits", async ({ page }) => {
+  const errors = watchErrors(page);
+  await page.goto("/");
+  await page.evaluate(async (paths) => {
+    // The dev server serves the sources as modules.
+    const { mountLab } = await import(paths[0]!);
+    const { makeScene, makeCurveState } = await import(paths[1]!);
+    document.getElementById("app")!.replaceChildren();
+    const host = document.createElement("div");
+    host.style.height = "700px";
+    document.body.append(host);
+    const shadow = host.attachShadow({ mode: "open" });
+    const scene = makeScene([makeCurveState("bspline", [[1, 1], [3, 4], [5, 1], [7, 4], [9, 1]])]);
+    (window as unknown as { lab: unknown }).lab = mountLab(shadow, { scene, readonly: true, panels: ["blending"] });
+  }, ["/src/ui/lab.ts", "/src/state/scene.ts"]);
+  const app = page.locator(".cl-app");
+  await expect(app).toHaveAttribute("data-ready", "true");
+  // The stylesheet was adopted by the shadow root: the app's grid layout applies.
+  expect(await app.evaluate((el) => getComputedStyle(el).display)).toBe("grid");
+  expect(await page.evaluate(() => document.querySelector("body > div:last-of-type")!.shadowRoot!.adoptedStyleSheets.length)).toBe(1);
+  await expect(page.getByRole("img", { name: "Blending functions" })).toBeVisible();
+  await expect(page.getByRole("table", { name: "Basis matrix" })).toBeHidden();
+  const before = await points(page);
+  const a = await screenOf(page, "Control point 2");
+  await drag(page, a, { x: a.x + 40, y: a.y + 40 });
+  expect(await points(page)).toEqual(before);
+  await expect(page.getByRole("button", { name: "Undo" })).toHaveCount(0);
+  expect(await page.evaluate(() => ((window as unknown as { lab: { getScene(): { curves: { points: number[][] }[] } } }).lab.getScene().curves[0]!.points[1]))).toEqual([3, 4]);
+  expect(errors).toEqual([]);
+});
+
+test("hovering a blending function highlights its control point, and hovering a point its function", async ({ page }) => {
+  await open(page);
+  await page.getByLabel("Curve type").selectOption("bspline");
+  await page.getByLabel("End handling").selectOption("clamped");
+  await settle(page);
+  const plot = page.getByRole("img", { name: "Blending functions" });
+  const box = (await plot.boundingBox())!;
+  // Clamped cubic on six points: at the left end only p₀ is non-zero (value 1, top of the plot).
+  await page.mouse.move(box.x + 40, box.y + 18);
+  await settle(page);
+  await expect(plot).toHaveAttribute("data-highlight", "p₀");
+  await expect(page.getByRole("button", { name: "Control point 1", exact: true })).toHaveAttribute("data-highlight", "true");
+  await expect(page.getByRole("button", { name: "Control point 2", exact: true })).toHaveAttribute("data-highlight", "false");
+  await expect(page.locator(".cl-readout")).toContainText("at t = ");
+  const p4 = await screenOf(page, "Control point 4");
+  await page.mouse.move(p4.x, p4.y);
+  await settle(page);
+  await expect(plot).toHaveAttribute("data-highlight", "p₃");
+});

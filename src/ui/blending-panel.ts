@@ -151,6 +151,8 @@ export class BlendingPanel {
     const overKey = [this.#data, t, ui.highlight, ui.hoverT];
     if (same(overKey, this.#overKey)) return;
     this.#overKey = overKey;
+    const hl = ui.highlight >= 0 ? inputInfo(c, ui.highlight).label : "";
+    if ((this.#wrap.dataset.highlight ?? "") !== hl) this.#wrap.dataset.highlight = hl;
     const values = this.#values(t);
     drawBlendingOverlay(this.#over.getContext("2d")!, this.#layout, this.#data!, { t, values, highlight: ui.highlight, hoverT: ui.hoverT }, (i) => inputStyle(c, i, pal), pal);
     this.#readoutAt(ui.hoverT ?? t, ui.hoverT !== null ? this.#values(ui.hoverT) : values, ui.hoverT !== null);

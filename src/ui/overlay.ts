@@ -69,6 +69,9 @@ export class PointOverlay {
       const isSel = hd.kind !== "tangent" && hd.kind !== "velocity" && hd.kind !== "acceleration" && hd.index === scene.selectedPoint;
       const tab = this.#app.readonly ? -1 : roving ? (isSel || (scene.selectedPoint < 0 && k === 0) ? 0 : -1) : 0;
       if (b.tabIndex !== tab) b.tabIndex = tab;
+      // The control whose blending function is hovered in the plot (and the reverse).
+      const hl = hd.input === this.#app.ui.highlight && this.#app.ui.highlight >= 0;
+      if (b.dataset.highlight !== String(hl)) b.dataset.highlight = String(hl);
       const pressed = isSel ? "true" : "false";
       if (b.getAttribute("aria-pressed") !== pressed) b.setAttribute("aria-pressed", pressed);
     }
