@@ -1,6 +1,6 @@
 import { expect, test } from "@playwright/test";
 import { catmullRom, formatEntry } from "../src/lib/index.js";
-import { basisCells, drag, mapping, open, pixels, points, screenOf, tFraction, watchErrors } from "./helpers.js";
+import { basisCells, drag, mapping, open, pixels, points, screenOf, settle, tFraction, watchErrors } from "./helpers.js";
 
 test.describe("editing with the mouse", () => {
   test("dragging a point changes the curve, the blending plot and the matrix (centripetal Catmull-Rom)", async ({ page }) => {
@@ -140,4 +140,31 @@ test.describe("editing with the keyboard alone", () => {
     await page.waitForTimeout(50);
     expect(await screenOf(page, "Control point 1")).toEqual(p0);
   });
+});
+
+test("an edit the family cannot build shows the library's message, keeps the last curve, and is undoable", async ({ page }) => {
+  const errors = watchErrors(page);
+  await open(page);
+  // Six points make a piecewise Bézier of degree 5; degree 2 needs 2m + 1 points.
+  await page.getByLabel("Curve type").selectOption("bezierSpline");
+  await expect(page.getByLabel("Bézier degree")).toHaveValue("5");
+  const cells = await basisCells(page);
+  const start = await points(page);
+  await page.getByLabel("Bézier degree").selectOption("2");
+  const alert = page.locator(".cl-curve-panel [role=alert]");
+  await expect(alert).toContainText("needs 2·m + 1 points");
+  await expect(alert).toContainText("The last valid curve is still shown");
+  await expect(page.locator(".cl-view-main .cl-hud")).toContainText("last valid curve");
+  expect(await basisCells(page)).toEqual(cells);
+  // Dragging still works on the points (the edit is kept), and undo walks back through it all.
+  const a = await screenOf(page, "Control point 3");
+  await drag(page, a, { x: a.x + 30, y: a.y });
+  await page.keyboard.press("Control+z");
+  await page.keyboard.press("Control+z");
+  await settle(page);
+  await expect(alert).toBeHidden();
+  await expect(page.getByLabel("Bézier degree")).toHaveValue("5");
+  expect(await points(page)).toEqual(start);
+  expect(await basisCells(page)).toEqual(cells);
+  expect(errors).toEqual([]);
 });

@@ -116,7 +116,10 @@ export class BlendingPanel {
     const good = e?.good ?? null;
     if (!c || !good) {
       this.#data = null;
+      this.#deps = [];
+      for (const cv of [this.#base, this.#over]) cv.getContext("2d")!.clearRect(0, 0, cv.width, cv.height);
       setText(this.#readout, "");
+      setText(this.#note, "Nothing to plot until the curve can be built (see the message by the curve settings).");
       return;
     }
     const pal = this.#app.palette();

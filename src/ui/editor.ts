@@ -72,6 +72,7 @@ export class Editor {
   #dpr = 1;
   #gesture: Gesture | null = null;
   #sized = false;
+  #dprSeen = 0;
 
   constructor(app: LabContext, mode: "main" | "compare") {
     this.#app = app;
@@ -177,7 +178,11 @@ export class Editor {
   // ——— Drawing ———
 
   update(scene: Scene): void {
-    if (!this.#sized) this.#measure();
+    // A window moved to a screen of another pixel density keeps its size but not its sharpness.
+    if (!this.#sized || (globalThis.devicePixelRatio || 1) !== this.#dprSeen) {
+      this.#dprSeen = globalThis.devicePixelRatio || 1;
+      this.#measure();
+    }
     if (!this.#sized) return;
     const ctx = this.#ctx;
     const vp = this.viewport(scene);

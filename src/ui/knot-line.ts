@@ -4,7 +4,7 @@
  * Knots are dragged with the pointer (to multiples of 0.05; Alt for any value) or moved with
  * the arrow keys (0.1, Shift: 1); a click on the axis
  * inserts a knot there by Boehm's algorithm (one more control point, the same curve);
- * Delete removes the focused knot with a control point. Presets set the §6.3 ends.
+ * Delete or a double click removes a knot with a control point. Presets set the §6.3 ends.
  */
 import { insertKnotAt, knotsEditable, removeKnot, setKnot, setKnotPreset } from "../state/actions.js";
 import { bsplineKnots } from "../state/build.js";
@@ -47,6 +47,11 @@ export class KnotLine {
     this.#knots.addEventListener("pointermove", (e) => this.#knotMove(e));
     this.#knots.addEventListener("pointerup", () => this.#knotUp());
     this.#knots.addEventListener("pointercancel", () => this.#knotUp());
+    // A double click (or double tap) removes a knot, for those without a Delete key.
+    this.#knots.addEventListener("dblclick", (e) => {
+      const b = (e.target as HTMLElement).closest(".cl-knot") as HTMLButtonElement | null;
+      if (b && !b.disabled) this.#remove(Number(b.dataset.k));
+    });
   }
 
   #preset(p: "uniform" | "clamped" | "closed"): void {
@@ -170,6 +175,19 @@ export class KnotLine {
     this.#app.store.seal();
   }
 
+  /** Removes knot k with one control point; false when the curve has none to spare. */
+  #remove(k: number): boolean {
+    const store = this.#app.store;
+    const next = removeKnot(store.scene, store.scene.selected, k);
+    if (next === store.scene) {
+      this.#app.announce("This curve has no knot to spare");
+      return false;
+    }
+    store.commit(next);
+    this.#app.announce("Knot removed, with one control point");
+    return true;
+  }
+
   #key(e: KeyboardEvent): void {
     const b = (e.target as HTMLElement).closest(".cl-knot") as HTMLButtonElement | null;
     if (!b || !this.#last.editable) return;
@@ -192,15 +210,9 @@ export class KnotLine {
         focus(k);
         break;
       case "Delete":
-      case "Backspace": {
-        const next = removeKnot(scene, scene.selected, k);
-        if (next === scene) this.#app.announce("This curve has no knot to spare");
-        else {
-          store.commit(next);
-          focus(k);
-        }
+      case "Backspace":
+        if (this.#remove(k)) focus(k);
         break;
-      }
       case "Insert":
       case "+": {
         const right = knots.find((v) => v > knots[k]!) ?? knots[k]! + 1;

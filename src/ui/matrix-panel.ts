@@ -112,7 +112,13 @@ export class MatrixPanel {
     if (!visible) return;
     const c = scene.curves[scene.selected];
     const good = this.#app.store.entries()[scene.selected]?.good ?? null;
-    if (!c || !good) return;
+    if (!c || !good) {
+      setText(this.#caption, "No matrix until the curve can be built (see the message by the curve settings).");
+      this.el.classList.add("is-empty");
+      this.#key = [];
+      return;
+    }
+    this.el.classList.remove("is-empty");
     const curve = good.curve;
     const [a, b] = curve.domain;
     const t = a + scene.t * (b - a);
