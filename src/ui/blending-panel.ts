@@ -142,7 +142,7 @@ export class BlendingPanel {
           outside
             ? `Shaded: the domain [${num(d.domain[0])}, ${num(d.domain[1])}], where the curve lives; outside it fewer than ${c.order} functions overlap and the sum (dashed) drops below 1.`
             : hasVectors(c)
-              ? "Dashed lines: the functions of vector inputs (tangents). Black dashes: the sum of the points' functions."
+              ? "Coloured dashes: the functions of the vector inputs (tangents, derivatives). Dashes in the text colour: the sum of the points' functions."
               : "Dashed: the sum of all functions.",
           d.clipped ? "Values beyond the plot are clipped." : "",
         ].join(" "),

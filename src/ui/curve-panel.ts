@@ -17,10 +17,10 @@ const TANGENT_ENDS: [TangentEnds, string][] = [
   ["closed", "Closed"],
 ];
 const BSPLINE_ENDS: [BSplineEnds, string][] = [
-  ["restricted", "Restricted range (§6.3 way 1)"],
-  ["extra", "Extra knots and points (way 2)"],
-  ["closed", "Closed (way 3)"],
-  ["clamped", "Repeated end knots (clamped)"],
+  ["restricted", "1 · Restricted range"],
+  ["extra", "2 · Extra knots and points"],
+  ["closed", "3 · Closed"],
+  ["clamped", "4 · Repeated end knots"],
 ];
 const NATURAL_ENDS: [NaturalEnds, string][] = [
   ["natural", "Natural (f″ = 0)"],
@@ -158,6 +158,7 @@ export class CurvePanel {
         const ch = choice("Order", orders, String(c.order), (v) => store.commit(updateCurve(store.scene, ci, { order: Number(v) })));
         this.#sync.push((cc) => ch.set(String(cc.order)));
         const opts: [BSplineEnds, string][] = c.bsplineEnds === "custom" ? [...BSPLINE_ENDS, ["custom", "Custom knots (edited below the canvas)"]] : BSPLINE_ENDS;
+        // §6.3's ways, numbered in the tutorial's order (the fourth, repeated knots, follows its list).
         const e = choice<BSplineEnds>("End handling", opts, c.bsplineEnds, (v) => store.commit(updateCurve(store.scene, ci, { bsplineEnds: v, knots: v === "custom" ? c.knots : [] })));
         this.#sync.push((cc) => e.set(cc.bsplineEnds));
         rows.push(ch.el, e.el);
