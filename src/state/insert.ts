@@ -6,7 +6,7 @@
  * between the two points it passes there.
  */
 import type { Curve } from "../lib/index.js";
-import { insertKnotAt, insertPoint, knotsEditable, splitBezierSegment } from "./actions.js";
+import { insertKnotAt, insertPoint, knotsEditable, pointAfter, select, splitBezierSegment } from "./actions.js";
 import type { Scene, Vec } from "./scene.js";
 
 export type InsertTarget =
@@ -88,3 +88,25 @@ export function projectOnEdge(a: readonly number[], b: readonly number[], q: rea
 }
 
 const edgeDistance = (a: readonly number[], b: readonly number[], q: readonly number[]) => projectOnEdge(a, b, q).d;
+
+/**
+ * A new point after point i of curve ci (the keyboard's Insert, the panel's "Add point"):
+ * halfway to the next point, or beyond the last; a piecewise Bézier instead splits the
+ * segment that holds point i at its middle, keeping degree·m + 1 points. The new point is
+ * selected. Null when the family takes no points this way.
+ */
+export function insertAfter(scene: Scene, ci: number, i: number): Inserted | null {
+  const c = scene.curves[ci];
+  if (!c || c.family === "constraints") return null;
+  let next: Scene, at: number;
+  if (c.family === "bezierSpline" && c.degree > 1 && (c.points.length - 1) % c.degree === 0) {
+    const seg = Math.min(Math.floor(Math.max(i, 0) / c.degree), (c.points.length - 1) / c.degree - 1);
+    next = splitBezierSegment(scene, ci, seg, 0.5);
+    at = seg * c.degree + c.degree;
+  } else {
+    const k = i < 0 ? c.points.length - 1 : i;
+    at = k + 1;
+    next = insertPoint(scene, ci, at, pointAfter(c, k));
+  }
+  return next === scene ? null : { scene: select(next, ci, at), point: at };
+}

@@ -4,7 +4,8 @@
  * curve unbuildable is kept (and undoable); the library's message appears here while the
  * last valid curve stays on screen.
  */
-import { elevate, removeCurve, setFamily, setTcb, updateCurve } from "../state/actions.js";
+import { deletePoint, elevate, removeCurve, setFamily, setTcb, updateCurve } from "../state/actions.js";
+import { insertAfter } from "../state/insert.js";
 import { FAMILIES, FAMILY_LABELS, LIMITS, type BSplineEnds, type CurveState, type Family, type NaturalEnds, type Scene, type Spacing, type TangentEnds } from "../state/scene.js";
 import { curveColor } from "../render/palette.js";
 import type { LabContext } from "./context.js";
@@ -182,6 +183,25 @@ export class CurvePanel {
     }
     const hint = HINTS[c.family];
     if (hint) rows.push(h("p", { class: "cl-hint" }, hint));
+
+    // Points without a keyboard (tablets): add after the selected point, delete it.
+    const ptLabel = h("span", { class: "cl-label" });
+    const add = h("button", { type: "button", class: "cl-btn cl-btn-small", onclick: () => {
+      const sc = store.scene;
+      const r = insertAfter(sc, ci, sc.selectedPoint);
+      if (r) store.commit(r.scene);
+    } }, "Add point");
+    const del = h("button", { type: "button", class: "cl-btn cl-btn-small", onclick: () => {
+      const sc = store.scene;
+      if (sc.selectedPoint >= 0) store.commit(deletePoint(sc, ci, sc.selectedPoint));
+    } }, "Delete point");
+    this.#sync.push((cc, sc) => {
+      const pi = sc.selectedPoint;
+      setText(ptLabel, pi >= 0 ? `Point ${pi + 1}` : "Points");
+      add.disabled = app.readonly || cc.family === "constraints";
+      del.disabled = app.readonly || cc.family === "constraints" || pi < 0 || cc.points.length <= 2;
+    });
+    if (c.family !== "constraints" && !app.readonly) rows.push(h("div", { class: "cl-field cl-field-action" }, ptLabel, add, del));
 
     // Appearance and removal.
     const colorId = `cl-col-${ci}-${this.#seq}`;

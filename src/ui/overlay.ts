@@ -8,7 +8,8 @@
  *   next point, Home / End to the first / last.
  * With many points only the selected one is in the tab order (a roving tab stop).
  */
-import { deletePoint, insertPoint, pointAfter, select, splitBezierSegment } from "../state/actions.js";
+import { deletePoint, select } from "../state/actions.js";
+import { insertAfter } from "../state/insert.js";
 import type { Scene, Vec } from "../state/scene.js";
 import { gridStep } from "../render/grid.js";
 import { toScreen, type Viewport } from "../render/viewport.js";
@@ -169,22 +170,14 @@ export class PointOverlay {
       case "+":
       case "=": {
         if (hd.kind !== "point" && hd.kind !== "vector") return;
-        let next: Scene, at: number;
-        if (c.family === "bezierSpline" && c.degree > 1) {
-          const seg = Math.min(Math.floor(hd.index / c.degree), (c.points.length - 1) / c.degree - 1);
-          next = splitBezierSegment(scene, ci, seg, 0.5);
-          at = seg * c.degree + c.degree;
-        } else {
-          at = hd.index + 1;
-          next = insertPoint(scene, ci, at, pointAfter(c, hd.index));
-        }
-        if (next === scene) {
+        const r = insertAfter(scene, ci, hd.index);
+        if (!r) {
           this.#app.announce(c.family === "constraints" ? "The constraint lab's controls follow its rows: change the degree in the lab" : "No more points can be added");
           break;
         }
-        store.commit(select(next, ci, at));
-        this.#app.announce(`Control point ${at + 1} inserted`);
-        this.#app.focusHandle(`Control point ${at + 1}`);
+        store.commit(r.scene);
+        this.#app.announce(`Control point ${r.point + 1} inserted`);
+        this.#app.focusHandle(`Control point ${r.point + 1}`);
         break;
       }
       default:
