@@ -40,42 +40,67 @@ export class PointOverlay {
     this.el.replaceChildren();
   }
 
+  #world: Float64Array = new Float64Array(0);
+  #stateKey: unknown[] = [];
+
   update(scene: Scene, handles: Handle[], vp: Viewport): void {
+    const rebuilt = handles !== this.#handles && this.#rebuild(scene, handles);
     this.#handles = handles;
-    const sig = `${scene.selected}|${handles.map((hd) => hd.kind[0]).join("")}|${this.#app.readonly}`;
-    if (sig !== this.#signature) {
-      this.#signature = sig;
-      const focused = this.#focusedName();
-      this.#buttons = handles.map((hd, k) =>
-        h("button", { type: "button", class: `cl-pt cl-pt-${hd.kind}`, "aria-label": hd.name, "data-k": k, tabindex: -1 }),
-      );
-      this.el.replaceChildren(...this.#buttons);
-      this.#pos = new Float64Array(handles.length * 2).fill(NaN);
-      if (focused) this.focus(focused);
-    }
-    const roving = handles.length > TAB_ALL;
+    // Positions: only the buttons whose control or view moved are written to.
+    const { x: cx, y: cy, zoom, width, height } = vp;
+    const pos = this.#pos, world = this.#world;
     for (let k = 0; k < handles.length; k++) {
       const hd = handles[k]!, b = this.#buttons[k]!;
+      const wx = hd.pos[0], wy = hd.pos[1];
       // Off-canvas controls sit at the canvas's edge, so that they stay focusable without
       // scrolling the view's box (focusing one brings it into view, see #focus).
-      const [rx, ry] = toScreen(vp, hd.pos[0], hd.pos[1]);
-      const sx = Math.min(Math.max(rx, 0), vp.width), sy = Math.min(Math.max(ry, 0), vp.height);
-      if (this.#pos[2 * k] !== sx || this.#pos[2 * k + 1] !== sy || b.dataset.x !== String(hd.pos[0]) || b.dataset.y !== String(hd.pos[1])) {
-        this.#pos[2 * k] = sx;
-        this.#pos[2 * k + 1] = sy;
+      const sx = Math.min(Math.max(width / 2 + (wx - cx) * zoom, 0), width);
+      const sy = Math.min(Math.max(height / 2 - (wy - cy) * zoom, 0), height);
+      if (pos[2 * k] !== sx || pos[2 * k + 1] !== sy) {
+        pos[2 * k] = sx;
+        pos[2 * k + 1] = sy;
         b.style.transform = `translate(${sx.toFixed(1)}px, ${sy.toFixed(1)}px)`;
-        b.dataset.x = String(hd.pos[0]);
-        b.dataset.y = String(hd.pos[1]);
       }
+      if (world[2 * k] !== wx || world[2 * k + 1] !== wy) {
+        world[2 * k] = wx;
+        world[2 * k + 1] = wy;
+        b.dataset.x = String(wx);
+        b.dataset.y = String(wy);
+      }
+    }
+    // Selection, highlight and tab stops change rarely: a full pass only when they do.
+    const roving = handles.length > TAB_ALL;
+    const key = [scene.selectedPoint, this.#app.ui.highlight, roving, this.#app.readonly, this.#buttons];
+    if (!rebuilt && key.every((x, i) => x === this.#stateKey[i])) return;
+    this.#stateKey = key;
+    for (let k = 0; k < handles.length; k++) {
+      const hd = handles[k]!, b = this.#buttons[k]!;
       const isSel = hd.kind !== "tangent" && hd.kind !== "velocity" && hd.kind !== "acceleration" && hd.index === scene.selectedPoint;
       const tab = this.#app.readonly ? -1 : roving ? (isSel || (scene.selectedPoint < 0 && k === 0) ? 0 : -1) : 0;
       if (b.tabIndex !== tab) b.tabIndex = tab;
       // The control whose blending function is hovered in the plot (and the reverse).
-      const hl = hd.input === this.#app.ui.highlight && this.#app.ui.highlight >= 0;
-      if (b.dataset.highlight !== String(hl)) b.dataset.highlight = String(hl);
+      const hl = String(hd.input === this.#app.ui.highlight && this.#app.ui.highlight >= 0);
+      if (b.dataset.highlight !== hl) b.dataset.highlight = hl;
       const pressed = isSel ? "true" : "false";
       if (b.getAttribute("aria-pressed") !== pressed) b.setAttribute("aria-pressed", pressed);
     }
+  }
+
+  /** New buttons when the set of controls changed (count, kinds, curve); true if rebuilt. */
+  #rebuild(scene: Scene, handles: Handle[]): boolean {
+    const old = this.#handles;
+    if (old.length === handles.length && this.#signature.startsWith(`${scene.selected}|`) && handles.every((hd, k) => hd.kind === old[k]!.kind)) return false;
+    const sig = `${scene.selected}|${handles.length}`;
+    this.#signature = sig;
+    const focused = this.#focusedName();
+    this.#buttons = handles.map((hd, k) =>
+      h("button", { type: "button", class: `cl-pt cl-pt-${hd.kind}`, "aria-label": hd.name, "data-k": k, tabindex: -1 }),
+    );
+    this.el.replaceChildren(...this.#buttons);
+    this.#pos = new Float64Array(handles.length * 2).fill(NaN);
+    this.#world = new Float64Array(handles.length * 2).fill(NaN);
+    if (focused) this.focus(focused);
+    return true;
   }
 
   #focusedName(): string | null {
