@@ -6,11 +6,11 @@
  * document or shadow root (no inline <style>, no style attributes in markup), so the app runs
  * under `Content-Security-Policy: default-src 'self'`.
  */
+import { sample } from "../lib/index.js";
 import { fitView, setView } from "../state/actions.js";
 import { findPreset } from "../state/presets.js";
 import { makeCurveState, makeScene, PANELS, type PanelId, type Scene, type Vec } from "../state/scene.js";
 import type { Palette } from "../render/palette.js";
-import { toScreen } from "../render/viewport.js";
 import { BlendingPanel } from "./blending-panel.js";
 import type { LabContext, UiState } from "./context.js";
 import { CurvePanel } from "./curve-panel.js";
@@ -86,7 +86,6 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
   // Fitting waits until the layout has settled (panels and notes change the canvas's size in
   // the frames after a scene is loaded): a countdown of frames, then a fit.
   let fitIn = options.scene ? 0 : 3;
-  let fitMode: "always" | "clipped" = "always";
 
   const invalidate = () => {
     if (!raf) raf = requestAnimationFrame(frame);
@@ -128,7 +127,6 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
       store.commit(p.scene(), { whole: true });
       // The preset's view was chosen for some canvas; frame it for this one.
       fitIn = 3;
-      fitMode = "always";
       ctx.announce(`Loaded ${p.title}`);
     },
   };
@@ -176,15 +174,34 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
   app.append(toolbar.el, notes.el, h("div", { class: "cl-body" }, stage, side), live);
   root.appendChild(app);
 
-  /** Every position on screen that matters: points, handle tips (lab vectors at their tips, not their raw values). */
+  /**
+   * Every position on screen that matters: points, handle tips (lab vectors at their tips,
+   * not their raw values), and the curves where they swing beyond their points — but no
+   * further than half the points' extent, so that a wildly unstable chain (§5.1) does not
+   * shrink its points to dots.
+   */
   function positions(scene: Scene): Vec[] {
     const out: Vec[] = [];
+    const curves: Vec[] = [];
     const entries = store.entries();
     scene.curves.forEach((c, i) => {
       if (!c.visible && i !== scene.selected) return;
-      const hs = curveHandles(c, entries[i]?.good?.curve ?? null);
+      const good = entries[i]?.good?.curve ?? null;
+      const hs = curveHandles(c, good);
       for (const x of hs) if (i === scene.selected || x.kind === "point" || x.kind === "vector") out.push(x.pos);
+      if (good && c.visible) {
+        const xy = sample(good, Math.max(1, Math.min(16, Math.floor(2000 / good.segments))));
+        for (let k = 0; k + 1 < xy.length; k += 2) curves.push([xy[k]!, xy[k + 1]!]);
+      }
     });
+    if (out.length === 0) return curves;
+    let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+    for (const [x, y] of out) {
+      x0 = Math.min(x0, x); x1 = Math.max(x1, x);
+      y0 = Math.min(y0, y); y1 = Math.max(y1, y);
+    }
+    const mx = 0.5 * Math.max(x1 - x0, y1 - y0, 1e-6);
+    for (const [x, y] of curves) out.push([Math.min(Math.max(x, x0 - mx), x1 + mx), Math.min(Math.max(y, y0 - mx), y1 + mx)]);
     return out;
   }
 
@@ -192,18 +209,6 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
     const vp = editor.viewport();
     if (vp.width < 2) return;
     store.replace(setView(store.scene, fitView(positions(store.scene), vp.width, vp.height)));
-  }
-
-  /** After loading a scene: keep its view unless something would fall outside the canvas. */
-  function fitIfClipped(): void {
-    const s = store.scene;
-    const vp = editor.viewport(s);
-    if (vp.width < 2) return;
-    const out = positions(s).some(([x, y]) => {
-      const [sx, sy] = toScreen(vp, x, y);
-      return sx < 16 || sy < 16 || sx > vp.width - 16 || sy > vp.height - 16;
-    });
-    if (out) fit();
   }
 
   function frame(): void {
@@ -239,11 +244,8 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
     }
     if (fitIn > 0 && editor.sized) {
       fitIn--;
-      if (fitIn === 0) {
-        if (fitMode === "always") fit();
-        else fitIfClipped();
-        fitMode = "always";
-      } else invalidate();
+      if (fitIn === 0) fit();
+      else invalidate();
     }
     performance.mark("curvelab:drawn");
     inputOpen = false;
