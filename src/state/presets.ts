@@ -342,9 +342,9 @@ export const PRESETS: readonly Preset[] = [
     section: "§5.1",
     group: "Ideas",
     notes:
-      "Only the first segment's velocity and acceleration are chosen; every later segment inherits f, f′ and f″ from the end of the one before. The chain is C2 and interpolates, but nudging the start handles makes the far end swing wildly: errors grow by about 3.7 per segment.",
+      "Only the first segment's velocity and acceleration are chosen; every later segment inherits f, f′ and f″ from the end of the one before. The start values here are close to those of the global natural spline through the same points, so the chain looks tame. Nudge either start handle a little and the far end swings wildly: a change grows by about 3.7 times per segment.",
     scene: () =>
-      makeScene([makeCurveState("naturalChain", [[1, 2], [2.5, 3], [4, 2.5], [5.5, 3], [7, 2.5], [8.5, 3]], { velocity: [1.5, 1], acceleration: [0, -1] })], {
+      makeScene([makeCurveState("naturalChain", [[1, 2], [2.5, 3], [4, 2.5], [5.5, 3], [7, 2.5], [8.5, 3]], { velocity: [1.5, 1.5], acceleration: [0, 0] })], {
         preset: "natural-chain",
       }),
   },
