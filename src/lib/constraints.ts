@@ -38,8 +38,13 @@ function formatCoefficient(c: number): string {
 /** "f(0.5)", "f′(0)", "f″(1)", "f⁽³⁾(0)": how the UI and the messages name a constraint. */
 export function constraintLabel(c: Constraint): string {
   const d = c.derivative ?? 0;
-  const primes = d === 0 ? "" : d === 1 ? "′" : d === 2 ? "″" : d === 3 ? "‴" : `⁽${d}⁾`;
+  const primes = d === 0 ? "" : d === 1 ? "′" : d === 2 ? "″" : d === 3 ? "‴" : `⁽${superscript(d)}⁾`;
   return `f${primes}(${Number(c.u.toPrecision(6))})`;
+}
+
+/** The digits of n as superscripts, for derivative orders above 3: 12 → "¹²". */
+function superscript(n: number): string {
+  return String(n).replace(/\d/g, (c) => "⁰¹²³⁴⁵⁶⁷⁸⁹"[Number(c)]!);
 }
 
 /** k!/(k−d)!: the factor that the d-th derivative of u^k carries. */
