@@ -6,7 +6,10 @@
  * Per segment the speed is √q(u) with q = |f′(u)|² a polynomial. Its square root is smooth
  * except where q touches 0 (a cusp), so each segment is split at the roots of q′ in (0, 1),
  * which include every cusp, and each piece is integrated by adaptive Gauss–Kronrod (7, 15)
- * until the Kronrod–Gauss difference is negligible. Lengths are memoized per curve value.
+ * until the Kronrod–Gauss difference is negligible. The speed itself is evaluated as |f′(u)|,
+ * not as √q: next to a cusp q cancels down to rounding noise of order ε·|q|, whose square root
+ * (~1e-8) the error estimate cannot tell from a real error, so the subdivision would never
+ * stop. Lengths are memoized per curve value.
  */
 import type { Curve } from "./types.js";
 import { PolyCurve, toPolyCurve } from "./polynomial.js";
@@ -23,8 +26,8 @@ const WG = [0.129484966168869693270611432679082, 0.27970539148927666790146777142
 interface SegmentSpeed {
   /** q(u) = |f′(u)|², ascending coefficients. */
   readonly q: Float64Array;
-  /** For curves evaluated in Bernstein form: the curve and segment, whose f′ is evaluated directly. */
-  readonly curve: PolyCurve | null;
+  /** The curve and segment whose f′ gives the speed. */
+  readonly curve: PolyCurve;
   readonly segment: number;
   readonly scratch: number[];
   /** 0, the critical points of q in (0, 1), 1. */
@@ -54,20 +57,14 @@ function segmentSpeed(c: PolyCurve, s: number): SegmentSpeed {
   const dq: number[] = [];
   for (let r = 1; r < q.length; r++) dq.push(r * q[r]!);
   const roots = dq.length > 1 ? rootsIn(dq, 0, 1).filter((x) => x > 1e-12 && x < 1 - 1e-12) : [];
-  return { q, cuts: [0, ...roots, 1], curve: c.bern ? c : null, segment: s, scratch: new Array<number>(dim) };
+  return { q, cuts: [0, ...roots, 1], curve: c, segment: s, scratch: new Array<number>(dim) };
 }
 
 function speedAt(sp: SegmentSpeed, u: number): number {
-  if (sp.curve) {
-    const d = sp.curve.evalLocal(sp.segment, u, 1, sp.scratch);
-    let s2 = 0;
-    for (let c = 0; c < d.length; c++) s2 += d[c]! * d[c]!;
-    return Math.sqrt(s2);
-  }
-  const q = sp.q;
-  let v = 0;
-  for (let k = q.length - 1; k >= 0; k--) v = v * u + q[k]!;
-  return v > 0 ? Math.sqrt(v) : 0;
+  const d = sp.curve.evalLocal(sp.segment, u, 1, sp.scratch);
+  let s2 = 0;
+  for (let c = 0; c < d.length; c++) s2 += d[c]! * d[c]!;
+  return Math.sqrt(s2);
 }
 
 /** GK(7,15) on [a, b]: [Kronrod estimate, |Kronrod − Gauss|]. */
@@ -103,7 +100,10 @@ function segmentLength(sp: SegmentSpeed, a: number, b: number): number {
   for (let i = 0; i + 1 < cuts.length; i++) {
     const lo = Math.max(a, cuts[i]!), hi = Math.min(b, cuts[i + 1]!);
     if (hi <= lo) continue;
-    const [rough] = gk15(q, lo, hi);
+    // The accuracy asked for is relative to the whole smooth piece, not to [lo, hi]: a short
+    // stretch next to a cusp, where the speed is nearly 0, cannot be had to 1e-13 of its own
+    // tiny length, and asking so would subdivide it to the depth limit.
+    const [rough] = gk15(q, cuts[i]!, cuts[i + 1]!);
     total += adaptive(q, lo, hi, Math.max(REL * rough, 1e-300), 0);
   }
   return total;
