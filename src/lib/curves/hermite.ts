@@ -58,7 +58,7 @@ export interface HermiteOptions {
 export function hermite(points: readonly Point[], tangents: readonly Point[], options: HermiteOptions = {}): PolyCurve {
   const pts = checkPoints(points, "points", 2, "a Hermite spline");
   const dim = pts[0]!.length;
-  const tan = checkPoints(tangents, "tangents", pts.length, "a Hermite spline (one tangent per point)");
+  const tan = checkPoints(tangents, "tangents", 0, "a Hermite spline");
   if (tan.length !== pts.length) {
     throw new RangeError(`a Hermite spline needs one tangent per point: ${pts.length} points, ${tan.length} tangents`);
   }
