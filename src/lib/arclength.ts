@@ -6,10 +6,12 @@
  * Per segment the speed is √q(u) with q = |f′(u)|² a polynomial. Its square root is smooth
  * except where q touches 0 (a cusp), so each segment is split at the roots of q′ in (0, 1),
  * which include every cusp, and each piece is integrated by adaptive Gauss–Kronrod (7, 15)
- * until the Kronrod–Gauss difference is negligible. The speed itself is evaluated as |f′(u)|,
- * not as √q: next to a cusp q cancels down to rounding noise of order ε·|q|, whose square root
- * (~1e-8) the error estimate cannot tell from a real error, so the subdivision would never
- * stop. Lengths are memoized per curve value.
+ * until the Kronrod–Gauss difference is negligible, or no larger than the rounding noise of
+ * the speed itself (where the speed nearly vanishes, at or next to a cusp or a stop, no
+ * subdivision can get below that noise, and asking for it would subdivide to the depth limit
+ * everywhere). The speed is evaluated as |f′(u)|, not as √q: near a zero of q, q cancels down
+ * to noise of order ε·|q|, whose square root (~1e-8) would be far larger. Lengths are memoized
+ * per curve value.
  */
 import type { Curve } from "./types.js";
 import { PolyCurve, toPolyCurve } from "./polynomial.js";
@@ -24,7 +26,7 @@ const WG = [0.129484966168869693270611432679082, 0.27970539148927666790146777142
 
 /** Per-segment data for length computations: speed² coefficients and split points. */
 interface SegmentSpeed {
-  /** q(u) = |f′(u)|², ascending coefficients. */
+  /** q(u) = |f′(u)|² up to a constant factor, ascending coefficients (only its critical points are used). */
   readonly q: Float64Array;
   /** The curve and segment whose f′ gives the speed. */
   readonly curve: PolyCurve;
@@ -32,6 +34,8 @@ interface SegmentSpeed {
   readonly scratch: number[];
   /** 0, the critical points of q in (0, 1), 1. */
   readonly cuts: readonly number[];
+  /** Bound on the rounding error of the speed per unit of u: an error estimate below noise · width is noise. */
+  readonly noise: number;
 }
 
 interface LengthTable {
@@ -45,26 +49,46 @@ const tables = new WeakMap<PolyCurve, LengthTable>();
 function segmentSpeed(c: PolyCurve, s: number): SegmentSpeed {
   const n = c.degree, dim = c.dimension;
   const base = s * (n + 1) * dim;
-  // f′(u) coefficients per coordinate: d[r] = (r+1) a_{r+1}.
+  // Evaluating f′ by Horner (or de Casteljau on the hodograph) errs by about 2n·ε times the
+  // sum of the magnitudes it combines: the power coefficients r·a_r, or for Bernstein form
+  // the hodograph's control points n(b_{i+1} − b_i). Below the normal range every operation
+  // may also lose a subnormal ulp.
+  let size = 0, big = 0;
+  for (let k = 0; k < dim; k++) {
+    if (c.bern) for (let i = 0; i < n; i++) size += n * Math.abs(c.bern[base + (i + 1) * dim + k]! - c.bern[base + i * dim + k]!);
+    else for (let r = 1; r <= n; r++) size += r * Math.abs(c.coef[base + r * dim + k]!);
+    for (let r = 1; r <= n; r++) big = Math.max(big, r * Math.abs(c.coef[base + r * dim + k]!));
+  }
+  const noise = 32 * Math.max(1, n) * (Number.EPSILON * size + Number.MIN_VALUE);
+  // q(u) = |f′(u)|² / big², from f′(u) coefficients d[r] = (r+1) a_{r+1}; scaled so that the
+  // products neither underflow nor overflow (the roots of q′ do not depend on the scale).
+  const inv = big > 0 ? 1 / big : 1;
   const q = new Float64Array(Math.max(1, 2 * n - 1));
   for (let k = 0; k < dim; k++) {
     for (let i = 1; i <= n; i++) {
-      const ai = i * c.coef[base + i * dim + k]!;
+      const ai = i * c.coef[base + i * dim + k]! * inv;
       if (ai === 0) continue;
-      for (let j = 1; j <= n; j++) q[i - 1 + j - 1]! += ai * j * c.coef[base + j * dim + k]!;
+      for (let j = 1; j <= n; j++) q[i - 1 + j - 1]! += ai * j * c.coef[base + j * dim + k]! * inv;
     }
   }
   const dq: number[] = [];
   for (let r = 1; r < q.length; r++) dq.push(r * q[r]!);
   const roots = dq.length > 1 ? rootsIn(dq, 0, 1).filter((x) => x > 1e-12 && x < 1 - 1e-12) : [];
-  return { q, cuts: [0, ...roots, 1], curve: c, segment: s, scratch: new Array<number>(dim) };
+  return { q, cuts: [0, ...roots, 1], curve: c, segment: s, scratch: new Array<number>(dim), noise };
 }
 
+/** |f′(u)|, scaled by its largest coordinate so that tiny or huge curves neither underflow nor overflow. */
 function speedAt(sp: SegmentSpeed, u: number): number {
   const d = sp.curve.evalLocal(sp.segment, u, 1, sp.scratch);
+  let m = 0;
+  for (let c = 0; c < d.length; c++) m = Math.max(m, Math.abs(d[c]!));
+  if (m === 0) return 0;
   let s2 = 0;
-  for (let c = 0; c < d.length; c++) s2 += d[c]! * d[c]!;
-  return Math.sqrt(s2);
+  for (let c = 0; c < d.length; c++) {
+    const x = d[c]! / m;
+    s2 += x * x;
+  }
+  return m * Math.sqrt(s2);
 }
 
 /** GK(7,15) on [a, b]: [Kronrod estimate, |Kronrod − Gauss|]. */
@@ -84,7 +108,7 @@ function gk15(q: SegmentSpeed, a: number, b: number): [number, number] {
 /** Adaptive integral of the speed on [a, b], a smooth piece (no critical point inside). */
 function adaptive(q: SegmentSpeed, a: number, b: number, tol: number, depth: number): number {
   const [k, err] = gk15(q, a, b);
-  if (err <= tol || depth >= 40 || b - a < 1e-15) return k;
+  if (err <= tol || err <= q.noise * (b - a) || depth >= 40 || b - a < 1e-15) return k;
   const m = 0.5 * (a + b);
   return adaptive(q, a, m, tol / 2, depth + 1) + adaptive(q, m, b, tol / 2, depth + 1);
 }

@@ -187,6 +187,32 @@ describe("arcLength and parameterAtLength on every kind of curve", () => {
     expectClose(arcLength(high), fine(high), 1e-9, "degree 11");
   });
 
+  it("terminates and stays accurate where the speed nearly vanishes or underflows", () => {
+    // Found by the property tests: each of these once subdivided without end, because the
+    // error estimate there was rounding noise that no subdivision could reduce.
+    const polylineLength = (c: Curve) => {
+      let s = 0;
+      for (let k = 0; k + 1 < c.joints.length; k++) {
+        const ts = linspace(c.joints[k]!, c.joints[k + 1]!, 20001);
+        for (let i = 1; i < ts.length; i++) s += dist(c.point(ts[i - 1]!), c.point(ts[i]!));
+      }
+      return s;
+    };
+    // A B-spline whose control points mix ±10 with values from 1e-64 down to subnormals: the
+    // curve comes to a near stop, and its last spans have coordinates of 1e-64 and below.
+    const stop = bspline(
+      [[1.13e-175, -10], [-1.5e-140, -10], [4e-323, 4.4e-323], [3.15e-166, 0], [-2.77e-64, 1.75e-231], [-2.7e-218, 3.5e-323], [-4.53e-103, -2.41e-200]],
+      { order: 4, knots: [4.4e-323, 0.5712, 0.8212, 2.8212, 4.8212, 6.614, 6.864, 7.114, 7.8917, 9.748, 10.734] },
+    );
+    expectClose(arcLength(stop), polylineLength(stop), 1e-8, "near stop");
+    // A Catmull-Rom curve of extent 1e-43, whose squared speed would underflow.
+    const tiny = catmullRom([[-4.4e-323, 8.9e-206], [-5.2e-229, 9.4e-323], [2.56e-231, -2.06e-206], [3.5e-323, -1.56e-157], [7.05e-205, 2.5e-323], [1.28e-247, 2.52e-43]]);
+    const L = arcLength(tiny);
+    expect(L).toBeGreaterThan(0);
+    expect(Math.abs(L - polylineLength(tiny)) / L).toBeLessThan(1e-8);
+    expect(Math.abs(arcLength(tiny, 0, parameterAtLength(tiny, L / 3)) - L / 3)).toBeLessThanOrEqual(1e-10 * L);
+  });
+
   it("partial lengths add up, and reversed limits give the negative", () => {
     const curve = catmullRom([[0, 0], [1, 2], [3, 3], [4, 1], [6, 0]]);
     const whole = arcLength(curve);

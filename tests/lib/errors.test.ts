@@ -107,6 +107,7 @@ const rows: Row[] = [
   ["deBoor outside the domain", () => deBoor(P, { order: 2, knots: [0, 1, 2, 3, 4, 5] }, 0.5), RangeError, /outside the curve's domain \[1, 4\]/],
   ["insertKnot outside the domain", () => insertKnot(P, { order: 2, knots: [0, 1, 2, 3, 4, 5] }, 4.5), RangeError, /outside/],
   ["insertKnot beyond the order", () => insertKnot(P, { order: 2, knots: [0, 1, 2, 2, 4, 5] }, 2, 1), RangeError, /multiplicity 2.*exceed the order 2/],
+  ["a knot span too short to evaluate (a subnormal width)", () => bspline(P.slice(0, 3), { order: 3, knots: [0, 0, 0, 1e-320, 1, 1] }), RangeError, /knot span \[0, 1e-320\] is too short to evaluate/],
   ["uniformKnots with fewer points than the order", () => uniformKnots(2, 3), RangeError, /needs at least 3 control points, got 2/],
   ["uniformKnots with step 0", () => uniformKnots(4, 2, 0, 0), RangeError, /step must be positive, got 0/],
   ["clampedKnots with end = start", () => clampedKnots(4, 3, 1, 1), RangeError, /end must be greater than start/],
