@@ -112,6 +112,24 @@ describe("the tutorial's B_{k,1} and Figure 8", () => {
     }
   });
 
+  it("Eq. 10's B_{i,2}, which peaks at u_i, is the recurrence's B_{i−1,2}: the recurrence's B_{k,2} peaks at u_{k+1}", () => {
+    const u = [0, 0.5, 1.5, 2, 3.5, 4, 5];
+    // Eq. 10 as printed: rising on [u_{i−1}, u_i), falling on [u_i, u_{i+1}].
+    const eq10 = (i: number, t: number) =>
+      t < u[i - 1]! || t > u[i + 1]! ? 0 : t < u[i]! ? 1 - (u[i]! - t) / (u[i]! - u[i - 1]!) : 1 - (t - u[i]!) / (u[i + 1]! - u[i]!);
+    for (let i = 1; i <= u.length - 2; i++) {
+      for (const t of linspace(u[0]!, u[u.length - 1]!, 61)) {
+        if (t === u[u.length - 1]) continue;
+        expect(Math.abs(eq10(i, t) - bsplineBasis(u, 2, i - 1, t)), `i = ${i}, t = ${t}`).toBeLessThan(1e-14);
+      }
+      expect(bsplineBasis(u, 2, i - 1, u[i]!)).toBe(1);
+    }
+    // So with f(t) = Σ p_k B_{k,2}(t), point k is reached at u_{k+1}, not at u_k.
+    const pts = [[0, 0], [1, 2], [3, 1], [4, 3], [5, 0]];
+    const curve = bspline(pts, { order: 2, knots: u });
+    pts.forEach((p, k) => expectClose(curve.point(u[k + 1]!), p, 1e-14, `p${k} at u_${k + 1}`));
+  });
+
   it("a clamped curve ends at its last control point (the half-open recurrence would give (0, 0))", () => {
     const pts = [[0, 0], [1, 2], [3, 3], [4, 1], [6, 0], [7, 2]];
     const knots = clampedKnots(6, 4);

@@ -288,7 +288,7 @@ describe("the tutorial's printed matrices against what the families evaluate wit
     expect(worst).toBeGreaterThan(0.5);
     // The right ones are the uniform cubic B-spline's: they sum to 1 and start at (1/6, 2/3, 1/6, 0).
     expectClose(blending(right, 0), [1 / 6, 2 / 3, 1 / 6, 0], 1e-15, "b(0)");
-    expect(blending(wrong, 0).reduce((a, b) => a + b, 0)).not.toBeCloseTo(1, 3);
+    expect(blending(wrong, 0).reduce((a, b) => a + b, 0)).toBeCloseTo(0, 15);
     // And a curve evaluated from segmentAt with the ascending vector is the curve itself.
     const curve = bspline(pts, { order: 4, knots: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9] });
     const seg = curve.segmentAt(4.25);
