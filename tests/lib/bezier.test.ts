@@ -118,6 +118,33 @@ describe("any degree", () => {
     }
   });
 
+  it("derivatives of any order: f^(k)(0) = n!/(n−k)! Δ^k p_0, f^(k)(1) likewise from the end, 0 above the degree", () => {
+    for (const c of cases.filter((x) => x.name.startsWith("degree"))) {
+      const n: number = c.degree;
+      const p: number[][] = c.control_points;
+      const curve = bezier(p);
+      for (let k = 0; k <= n + 2; k++) {
+        let fall = 1;
+        for (let j = 0; j < k; j++) fall *= n - j;
+        // k-th forward difference at the start, and the k-th backward difference at the end.
+        const diff = (at: (j: number) => number[]) =>
+          [0, 1].map((co) => {
+            let s = 0, b = 1;
+            for (let j = 0; j <= k; j++) {
+              s += (-1) ** (k - j) * b * at(j)[co]!;
+              b = (b * (k - j)) / (j + 1);
+            }
+            return fall * s;
+          });
+        const start = k > n ? [0, 0] : diff((j) => p[j]!);
+        const end = k > n ? [0, 0] : diff((j) => p[n - k + j]!);
+        const size = Math.max(1, ...start.map(Math.abs), ...end.map(Math.abs));
+        expectClose(curve.derivative(0, k), start, 1e-12 * size, `degree ${n}: f^(${k})(0)`);
+        expectClose(curve.derivative(1, k), end, 1e-12 * size, `degree ${n}: f^(${k})(1)`);
+      }
+    }
+  });
+
   it("works in 3-D and 1-D", () => {
     const c3 = bezier([[0, 0, 0], [1, 2, 3], [2, -1, 1]]);
     expect(c3.dimension).toBe(3);

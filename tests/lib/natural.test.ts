@@ -53,7 +53,7 @@ describe("naturalChain against natural_cubic_chain.json", () => {
   });
 
   it("has no local control: moving the second point changes every later segment", () => {
-    const moved = c.points_interpolated.map((p: number[], i: number) => (i === 1 ? [p[0] + 0.1, p[1]] : p));
+    const moved = c.points_interpolated.map((p: number[], i: number) => (i === 1 ? [p[0]! + 0.1, p[1]!] : p));
     const other = naturalChain(moved, { velocity: c.initial_derivative1, acceleration: c.initial_derivative2 });
     for (const t of [1.5, 2.5, 3.5]) expect(Math.abs(other.point(t)[0]! - curve.point(t)[0]!)).toBeGreaterThan(1e-3);
     // … and the first segment too, since it ends at the moved point.
@@ -122,13 +122,13 @@ describe("naturalSpline against cubic_spline.json", () => {
       expectClose(curve.point(t), asPoint(k.d0[i]), 1e-12, `f(x${i})`);
       expectClose(curve.derivative(t), asPoint(k.d1[i]), 1e-12, `f′(x${i})`);
       expectClose(curve.derivative(t, 2), asPoint(k.d2[i]), 1e-12, `f″(x${i})`);
-      // f‴ is constant per piece and involves the largest cancellation: 1e-11. At the last
-      // knot the library takes the left limit (the last piece, API.md); scipy does too except
-      // for 'periodic', whose extrapolation wraps x_{n−1} round to x_0 and so reports piece 0.
-      // The last piece's f‴ is the value stored at the knot before.
+      // f‴ is constant per piece. At the last knot the library takes the left limit (the last
+      // piece, API.md); scipy does too except for 'periodic', whose extrapolation wraps x_{n−1}
+      // round to x_0 and so reports piece 0. The last piece's f‴ is the value stored at the
+      // knot before.
       const last = i === c.x.length - 1;
       if (last && c.bc_type !== "periodic") expectClose(k.d3_right[i], k.d3_right[i - 1], 1e-12, "reference left piece");
-      expectClose(curve.derivative(t, 3), asPoint(k.d3_right[last ? i - 1 : i]), 1e-11, `f‴(x${i})`);
+      expectClose(curve.derivative(t, 3), asPoint(k.d3_right[last ? i - 1 : i]), 1e-12, `f‴(x${i})`);
     });
   });
 
