@@ -124,10 +124,7 @@ function segmentLength(sp: SegmentSpeed, a: number, b: number): number {
   for (let i = 0; i + 1 < cuts.length; i++) {
     const lo = Math.max(a, cuts[i]!), hi = Math.min(b, cuts[i + 1]!);
     if (hi <= lo) continue;
-    // The accuracy asked for is relative to the whole smooth piece, not to [lo, hi]: a short
-    // stretch next to a cusp, where the speed is nearly 0, cannot be had to 1e-13 of its own
-    // tiny length, and asking so would subdivide it to the depth limit.
-    const [rough] = gk15(q, cuts[i]!, cuts[i + 1]!);
+    const [rough] = gk15(q, lo, hi);
     total += adaptive(q, lo, hi, Math.max(REL * rough, 1e-300), 0);
   }
   return total;

@@ -119,8 +119,8 @@ export function spanBasis(knots: readonly number[], order: number, j: number): n
   const h = knots[j + 1]! - knots[j]!;
   const ders = basisDerivatives(knots, j, p, knots[j]!, p);
   const mix = ders.map((row, k) => row.map((x) => x * h ** k));
-  // Only a span near the underflow limit (knots ~1e-160 apart next to 0) gets here: h^k
-  // underflows while the derivatives overflow.
+  // The entries are finite unless the span is near the underflow limit (knots ~1e-160 apart
+  // next to 0), where h^k underflows while the derivatives overflow.
   if (!mix.every((row) => row.every(Number.isFinite))) {
     throw new RangeError(`the knot span [${knots[j]}, ${knots[j + 1]}] is too short to evaluate (width ${h})`);
   }
