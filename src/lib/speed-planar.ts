@@ -1,0 +1,310 @@
+/**
+ * The speed |f′(u)| of planar segments of degree ≤ 3, and its integral (tutorial §1.1), by
+ * Gauss–Legendre rules of an order chosen per piece (gauss.ts).
+ *
+ * With f′ = (x′, y′) the speed is |D(u)| for the complex polynomial D = x′ + i·y′, at most
+ * quadratic, so it is analytic except at D's roots (and their conjugates), found in closed
+ * form. A root on the parameter interval is a cusp; the segment is cut there, and on either
+ * side the speed is analytic again (|D| = ±(u − r)·|rest|). Every other root bounds the
+ * Bernstein ellipse of an interval, and so fixes the order of rule that reaches the tolerance;
+ * an interval whose nearest root is too close even for the largest order is split towards it.
+ *
+ * Nothing is stored per segment but its length (and the pieces of the rare segment that is
+ * cut or split): large typed arrays are slow to allocate, and a segment's data is cheap to
+ * recompute. Partial lengths reuse the data of the last segment asked about, since sampling
+ * by length visits the segments in order.
+ */
+import type { PolyCurve } from "./polynomial.js";
+import type { SegmentSpeeds } from "./speed-general.js";
+import { GAUSS_LAST, GAUSS_MIN_AXIS, gaussRules, orderFor, type GaussRule } from "./gauss.js";
+
+/** Roots closer to the real axis than this (in u) are cusps when they lie on [0, 1]. */
+const REAL = 1e-9;
+
+/** Whether the planar path applies to a curve. */
+export function isPlanarCubic(c: PolyCurve): boolean {
+  return c.dimension <= 2 && c.degree <= 3 && !c.bern;
+}
+
+/**
+ * A lower bound on |(zr, zi) − (p, 0)| without a square root: the Euclidean norm is at least
+ * the larger component and at least their sum over √2.
+ */
+function distanceBelow(zr: number, zi: number, p: number): number {
+  const x = Math.abs(zr - p), y = Math.abs(zi);
+  return Math.max(Math.max(x, y), (x + y) * Math.SQRT1_2);
+}
+
+/**
+ * A lower bound on the semi-major axis, in half-widths, of the Bernstein ellipse of [a, b]
+ * through (zr, zi) (Infinity for NaN, no root): (|z − a| + |z − b|)/(b − a). A lower bound only
+ * ever picks a larger rule than needed.
+ */
+function axisBelow(zr: number, zi: number, a: number, b: number): number {
+  if (zr !== zr) return Infinity;
+  return (distanceBelow(zr, zi, a) + distanceBelow(zr, zi, b)) / (b - a);
+}
+
+/**
+ * The roots of D(u) = A + B u + C u² (complex coefficients) into out as [re, im, re, im], NaN
+ * where there is none: Q = −(B + S)/2 with S = ±√(B² − 4AC) of the sign that adds to B (so
+ * nothing cancels), z₁ = Q/C, z₂ = A/Q.
+ */
+function quadraticRoots(ar: number, ai: number, br: number, bi: number, cr: number, ci: number, out: Float64Array): void {
+  const dr = br * br - bi * bi - 4 * (ar * cr - ai * ci);
+  const di = 2 * br * bi - 4 * (ar * ci + ai * cr);
+  // √(dr + i·di), the larger component first so that the other does not cancel.
+  const m = Math.sqrt(dr * dr + di * di);
+  let sr = 0, si = 0;
+  if (m > 0 && dr >= 0) {
+    sr = Math.sqrt(0.5 * (m + dr));
+    si = di / (2 * sr);
+  } else if (m > 0) {
+    si = di < 0 ? -Math.sqrt(0.5 * (m - dr)) : Math.sqrt(0.5 * (m - dr));
+    sr = di / (2 * si);
+  }
+  if (br * sr + bi * si < 0) {
+    sr = -sr;
+    si = -si;
+  }
+  const qr = -0.5 * (br + sr), qi = -0.5 * (bi + si);
+  const cm = cr * cr + ci * ci, qm = qr * qr + qi * qi;
+  out[0] = out[1] = out[2] = out[3] = NaN;
+  if (cm > 0 && qm > 0) {
+    const f = 1 / cm; // Q / C
+    out[0] = (qr * cr + qi * ci) * f;
+    out[1] = (qi * cr - qr * ci) * f;
+  }
+  if (qm > 0) {
+    const f = 1 / qm; // A / Q
+    out[2] = (ar * qr + ai * qi) * f;
+    out[3] = (ai * qr - ar * qi) * f;
+  } else if (cm > 0) {
+    out[2] = 0; // B = 0 and A = 0: D = C u², a double root at 0
+    out[3] = 0;
+  }
+}
+
+/** Whether a root (re, im) lies on [0, 1] up to REAL: a cusp, not a singularity. */
+function onInterval(re: number, im: number): boolean {
+  return Math.abs(im) <= REAL && re >= -REAL && re <= 1 + REAL;
+}
+
+// Scratch space for the constructor's passes, grown as needed and never shrunk (allocating
+// large typed arrays on every call costs more than the integrals).
+let orderOf = new Int8Array(1024);
+let bySize = new Int32Array(1024);
+let lengthOf = new Float64Array(1024);
+const groupStart = new Int32Array(GAUSS_LAST + 3);
+const found = new Float64Array(4);
+
+export class PlanarSpeeds implements SegmentSpeeds {
+  readonly #coef: Float64Array;
+  readonly #dim: number;
+  readonly #stride: number;
+  readonly cumulative: number[];
+  /** Piece boundaries (0 … 1) of the segments that are more than one piece. */
+  readonly #split = new Map<number, Float64Array>();
+  readonly #rules: readonly GaussRule[] = gaussRules();
+
+  // The segment at hand: f′(u) = (x0 + x1 u + x2 u², y0 + y1 u + y2 u²), its singular roots
+  // (NaN where there is none) and its cusps inside (0, 1) (2 where there is none).
+  #seg = -1;
+  #x0 = 0; #x1 = 0; #x2 = 0; #y0 = 0; #y1 = 0; #y2 = 0;
+  #r0 = NaN; #i0 = NaN; #r1 = NaN; #i1 = NaN;
+  #cut0 = 2; #cut1 = 2;
+
+  constructor(c: PolyCurve) {
+    const coef = c.coef, dim = c.dimension;
+    this.#coef = coef;
+    this.#dim = dim;
+    this.#stride = (c.degree + 1) * dim;
+    const n = c.segments;
+    const cumulative = new Array<number>(n + 1);
+    cumulative[0] = 0;
+    let total = 0;
+    if (dim === 2 && c.degree === 3) {
+      this.#cubics(n, cumulative);
+    } else {
+      for (let s = 0; s < n; s++) {
+        total += this.#whole(s);
+        cumulative[s + 1] = total;
+      }
+    }
+    this.cumulative = cumulative;
+  }
+
+  /**
+   * The lengths of planar cubic segments, in passes: first the rule for each segment from
+   * its roots (−1: a cusp or a close root, for the careful path), then the integrals with the
+   * segments grouped by rule, so that every loop in a group runs the same number of times,
+   * then the running sum. Each segment's root finding is a chain of square roots and
+   * divisions; in a pass of its own, consecutive chains overlap in the processor.
+   */
+  #cubics(n: number, cumulative: number[]): void {
+    const coef = this.#coef;
+    if (orderOf.length < n) {
+      orderOf = new Int8Array(2 * n);
+      bySize = new Int32Array(2 * n);
+      lengthOf = new Float64Array(2 * n);
+    }
+    const order = orderOf, index = bySize, length = lengthOf, start = groupStart;
+    start.fill(0);
+    for (let s = 0; s < n; s++) {
+      const b = 8 * s;
+      quadraticRoots(coef[b + 2]!, coef[b + 3]!, 2 * coef[b + 4]!, 2 * coef[b + 5]!, 3 * coef[b + 6]!, 3 * coef[b + 7]!, found);
+      const r0 = found[0]!, i0 = found[1]!, r1 = found[2]!, i1 = found[3]!;
+      const k = onInterval(r0, i0) || onInterval(r1, i1) ? -1 : orderFor(Math.min(axisBelow(r0, i0, 0, 1), axisBelow(r1, i1, 0, 1)));
+      order[s] = k;
+      start[k + 2]!++;
+    }
+    // Group g = k + 1 holds the segments of rule k (group 0: the careful path).
+    for (let g = 1; g < start.length; g++) start[g]! += start[g - 1]!;
+    for (let s = 0; s < n; s++) index[start[order[s]! + 1]!++] = s;
+    let j = 0;
+    for (let g = 0; g + 1 < start.length; g++) {
+      const end = start[g]!;
+      if (g === 0) {
+        for (; j < end; j++) length[index[j]!] = this.#whole(index[j]!);
+        continue;
+      }
+      const rule = this.#rules[g - 1]!;
+      const xs = rule.x, ws = rule.w, m = xs.length;
+      for (; j < end; j++) {
+        const b = 8 * index[j]!;
+        const x0 = coef[b + 2]!, y0 = coef[b + 3]!, x1 = 2 * coef[b + 4]!, y1 = 2 * coef[b + 5]!, x2 = 3 * coef[b + 6]!, y2 = 3 * coef[b + 7]!;
+        let sum = 0;
+        for (let i = 0; i < m; i++) {
+          const u = xs[i]!;
+          const dx = (x2 * u + x1) * u + x0, dy = (y2 * u + y1) * u + y0;
+          sum += ws[i]! * Math.sqrt(dx * dx + dy * dy);
+        }
+        length[index[j]!] = sum;
+      }
+    }
+    let total = 0;
+    for (let s = 0; s < n; s++) {
+      total += length[s]!;
+      cumulative[s + 1] = total;
+    }
+  }
+
+  /**
+   * Makes segment s the one at hand: f′ from the power coefficients, and the roots of
+   * D = x′ + i·y′. Roots on [0, 1] are cusps; the others are kept.
+   */
+  #load(s: number): void {
+    if (this.#seg === s) return;
+    this.#seg = s;
+    const coef = this.#coef, dim = this.#dim, base = s * this.#stride;
+    const deg = this.#stride / dim - 1;
+    // Coefficients of f′ (a missing degree or coordinate contributes 0).
+    const ar = deg >= 1 ? coef[base + dim]! : 0, br = deg >= 2 ? 2 * coef[base + 2 * dim]! : 0, cr = deg >= 3 ? 3 * coef[base + 3 * dim]! : 0;
+    const ai = dim === 2 && deg >= 1 ? coef[base + dim + 1]! : 0;
+    const bi = dim === 2 && deg >= 2 ? 2 * coef[base + 2 * dim + 1]! : 0;
+    const ci = dim === 2 && deg >= 3 ? 3 * coef[base + 3 * dim + 1]! : 0;
+    this.#x0 = ar; this.#x1 = br; this.#x2 = cr;
+    this.#y0 = ai; this.#y1 = bi; this.#y2 = ci;
+    quadraticRoots(ar, ai, br, bi, cr, ci, found);
+    this.#r0 = this.#i0 = this.#r1 = this.#i1 = NaN;
+    this.#cut0 = this.#cut1 = 2;
+    this.#root(found[0]!, found[1]!);
+    this.#root(found[2]!, found[3]!);
+  }
+
+  /** Files a root of D: a cusp if it lies on [0, 1], else a singularity of the speed. */
+  #root(re: number, im: number): void {
+    if (!(Math.abs(re) < Infinity && Math.abs(im) < Infinity)) return; // also NaN: no root
+    if (onInterval(re, im)) {
+      // |D| = |u − re|·|rest| is analytic on either side.
+      if (re > REAL && re < 1 - REAL) {
+        if (re < this.#cut0) {
+          this.#cut1 = this.#cut0;
+          this.#cut0 = re;
+        } else this.#cut1 = re;
+      }
+      return;
+    }
+    if (this.#r0 !== this.#r0) {
+      this.#r0 = re;
+      this.#i0 = im;
+    } else {
+      this.#r1 = re;
+      this.#i1 = im;
+    }
+  }
+
+  /** The axis of the ellipse of [a, b] that the segment at hand's roots allow. */
+  #axis(a: number, b: number): number {
+    return Math.min(axisBelow(this.#r0, this.#i0, a, b), axisBelow(this.#r1, this.#i1, a, b));
+  }
+
+  /** The length of segment s, and its pieces if it needs more than one. */
+  #whole(s: number): number {
+    this.#load(s);
+    if (this.#cut0 > 1) {
+      const axis = this.#axis(0, 1);
+      if (axis >= GAUSS_MIN_AXIS) return this.#integrate(orderFor(axis), 0, 1);
+    }
+    const bounds = [0];
+    let a = 0, total = 0;
+    for (const b of [this.#cut0, this.#cut1, 1]) {
+      if (!(b > a && b <= 1)) continue;
+      total += this.#refine(a, b, 0, bounds);
+      a = b;
+    }
+    this.#split.set(s, new Float64Array(bounds));
+    return total;
+  }
+
+  /**
+   * Appends the right ends of the pieces of [a, b] and returns their length: the whole
+   * interval if some order suffices, else split at the nearest root's real part when it is
+   * well inside, or in half (so that pieces shrink geometrically towards a root near an end).
+   */
+  #refine(a: number, b: number, depth: number, out: number[]): number {
+    const axis = this.#axis(a, b);
+    if (axis >= GAUSS_MIN_AXIS || depth >= 60) {
+      out.push(b);
+      return this.#integrate(orderFor(axis), a, b);
+    }
+    const at = axisBelow(this.#r1, this.#i1, a, b) < axisBelow(this.#r0, this.#i0, a, b) ? this.#r1 : this.#r0;
+    const w = b - a;
+    const m = at > a + 0.25 * w && at < b - 0.25 * w ? at : a + 0.5 * w;
+    return this.#refine(a, m, depth + 1, out) + this.#refine(m, b, depth + 1, out);
+  }
+
+  /** Gauss–Legendre rule GAUSS_ORDERS[k] (the largest if k < 0) on [a, b], for the segment at hand. */
+  #integrate(k: number, a: number, b: number): number {
+    const rule = this.#rules[k < 0 ? GAUSS_LAST : k]!;
+    const x0 = this.#x0, x1 = this.#x1, x2 = this.#x2, y0 = this.#y0, y1 = this.#y1, y2 = this.#y2;
+    const h = b - a;
+    const xs = rule.x, ws = rule.w, n = xs.length;
+    let sum = 0;
+    for (let i = 0; i < n; i++) {
+      const u = a + h * xs[i]!;
+      const dx = (x2 * u + x1) * u + x0, dy = (y2 * u + y1) * u + y0;
+      sum += ws[i]! * Math.sqrt(dx * dx + dy * dy);
+    }
+    return sum * h;
+  }
+
+  speed(s: number, u: number): number {
+    this.#load(s);
+    const dx = (this.#x2 * u + this.#x1) * u + this.#x0;
+    const dy = (this.#y2 * u + this.#y1) * u + this.#y0;
+    return Math.sqrt(dx * dx + dy * dy);
+  }
+
+  length(s: number, a: number, b: number): number {
+    this.#load(s);
+    const bounds = this.#split.get(s);
+    if (!bounds) return this.#integrate(orderFor(this.#axis(a, b)), a, b);
+    let total = 0;
+    for (let i = 0; i + 1 < bounds.length; i++) {
+      const lo = Math.max(a, bounds[i]!), hi = Math.min(b, bounds[i + 1]!);
+      if (hi > lo) total += this.#integrate(orderFor(this.#axis(lo, hi)), lo, hi);
+    }
+    return total;
+  }
+}
