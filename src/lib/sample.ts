@@ -8,8 +8,8 @@ import { toPolyCurve, type PolyCurve } from "./polynomial.js";
 import { finite, integer } from "./validate.js";
 
 /**
- * Samples every segment at u = j/perSegment, j = 0 … perSegment − 1, then the curve's end
- * point: (segments · perSegment + 1) points, interleaved [x0, y0, x1, y1, …]. Writes into
+ * Samples every segment at u = j/perSegment (computed as j · (1/perSegment), equal to within
+ * an ulp), j = 0 … perSegment − 1, then the curve's end point: (segments · perSegment + 1) points, interleaved [x0, y0, x1, y1, …]. Writes into
  * `out` when given (a RangeError if it is too short) and returns it; nothing is allocated
  * per sample.
  */
@@ -23,6 +23,9 @@ export function sample(curve: Curve, perSegment: number, out?: Float64Array): Fl
     throw new RangeError(`out has ${out.length} entries; ${nseg} segments × ${perSegment} + 1 points of dimension ${dim} need ${need}`);
   }
   const res = out ?? new Float64Array(need);
+  // u = j·step rather than j/perSegment: the same to within an ulp, and a multiplication is
+  // several times cheaper than a division in a loop this short.
+  const step = 1 / perSegment;
   const coef = c.coef;
   const stride = (deg + 1) * dim;
   if (dim === 2 && deg === 3) {
@@ -33,7 +36,7 @@ export function sample(curve: Curve, perSegment: number, out?: Float64Array): Fl
       const x0 = coef[b]!, y0 = coef[b + 1]!, x1 = coef[b + 2]!, y1 = coef[b + 3]!;
       const x2 = coef[b + 4]!, y2 = coef[b + 5]!, x3 = coef[b + 6]!, y3 = coef[b + 7]!;
       for (let j = 0; j < perSegment; j++) {
-        const u = j / perSegment;
+        const u = j * step;
         res[o++] = ((x3 * u + x2) * u + x1) * u + x0;
         res[o++] = ((y3 * u + y2) * u + y1) * u + y0;
       }
@@ -44,17 +47,11 @@ export function sample(curve: Curve, perSegment: number, out?: Float64Array): Fl
     return res;
   }
   let o = 0;
-  if (c.bern) {
-    for (let s = 0; s < nseg; s++) {
-      for (let j = 0; j < perSegment; j++, o += dim) c.evalLocal(s, j / perSegment, 0, res, o);
-    }
-    c.evalLocal(nseg - 1, 1, 0, res, o);
-    return res;
-  }
+  if (c.bern) return sampleBernstein(c, perSegment, res);
   for (let s = 0; s < nseg; s++) {
     const base = s * stride;
     for (let j = 0; j < perSegment; j++) {
-      const u = j / perSegment;
+      const u = j * step;
       for (let k = 0; k < dim; k++) {
         let v = coef[base + deg * dim + k]!;
         for (let r = deg - 1; r >= 0; r--) v = v * u + coef[base + r * dim + k]!;
@@ -68,6 +65,77 @@ export function sample(curve: Curve, perSegment: number, out?: Float64Array): Fl
     for (let r = 0; r <= deg; r++) v += coef[base + r * dim + k]!;
     res[o++] = v;
   }
+  return res;
+}
+
+/**
+ * Sampling in Bernstein form (curves of degree above 4, see BERNSTEIN_ABOVE): Bernstein–Horner,
+ * f(u) = (1 − u)ⁿ Σ C(n,i) p_i rⁱ with r = u/(1 − u) for u ≤ ½, and uⁿ Σ C(n,i) p_i s^(n−i) with
+ * s = (1 − u)/u beyond, so that the ratio never exceeds 1: n multiply-adds per coordinate
+ * instead of de Casteljau's n²/2 lerps, and as accurate (Farouki & Rajan 1987).
+ */
+function sampleBernstein(c: PolyCurve, perSegment: number, res: Float64Array): Float64Array {
+  const n = c.degree, dim = c.dimension, nseg = c.segments;
+  const bern = c.bern!;
+  const rows = n + 1;
+  const step = 1 / perSegment;
+  // The control points of the segment at hand, each times C(n, i).
+  const scaled = new Float64Array(rows * dim);
+  const binom = new Float64Array(rows);
+  binom[0] = 1;
+  for (let i = 1; i <= n; i++) binom[i] = Math.round((binom[i - 1]! * (n - i + 1)) / i);
+  let o = 0;
+  for (let s = 0; s < nseg; s++) {
+    const base = s * rows * dim;
+    for (let i = 0; i < rows; i++) for (let k = 0; k < dim; k++) scaled[i * dim + k] = binom[i]! * bern[base + i * dim + k]!;
+    for (let j = 0; j < perSegment; j++) {
+      const u = j * step, v = 1 - u;
+      const low = u <= 0.5;
+      const r = low ? u / v : v / u;
+      // fⁿ by repeated squaring, f the factor taken out of every term.
+      let p = 1, f = low ? v : u, e = n;
+      while (e > 0) {
+        if (e & 1) p *= f;
+        f *= f;
+        e >>= 1;
+      }
+      if (dim === 2) {
+        let x: number, y: number;
+        if (low) {
+          x = scaled[2 * n]!;
+          y = scaled[2 * n + 1]!;
+          for (let i = n - 1; i >= 0; i--) {
+            x = x * r + scaled[2 * i]!;
+            y = y * r + scaled[2 * i + 1]!;
+          }
+        } else {
+          x = scaled[0]!;
+          y = scaled[1]!;
+          for (let i = 1; i <= n; i++) {
+            x = x * r + scaled[2 * i]!;
+            y = y * r + scaled[2 * i + 1]!;
+          }
+        }
+        res[o++] = x * p;
+        res[o++] = y * p;
+        continue;
+      }
+      for (let k = 0; k < dim; k++) {
+        let acc: number;
+        if (low) {
+          acc = scaled[n * dim + k]!;
+          for (let i = n - 1; i >= 0; i--) acc = acc * r + scaled[i * dim + k]!;
+        } else {
+          acc = scaled[k]!;
+          for (let i = 1; i <= n; i++) acc = acc * r + scaled[i * dim + k]!;
+        }
+        res[o++] = acc * p;
+      }
+    }
+  }
+  // The end point is the last control point.
+  const last = ((nseg - 1) * rows + n) * dim;
+  for (let k = 0; k < dim; k++) res[o++] = bern[last + k]!;
   return res;
 }
 
