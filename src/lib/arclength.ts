@@ -54,10 +54,10 @@ export function arcLength(curve: Curve, t0?: number, t1?: number): number {
  * integrating only from the previous iterate; kept inside a shrinking bracket, bisecting when
  * a step would leave it (cusps, flat speed).
  */
-function invertSegment(sp: SegmentSpeeds, s: number, target: number, u0: number, l0: number, segLen: number): number {
+function invertSegment(sp: SegmentSpeeds, s: number, target: number, u0: number, l0: number, segLen: number, rel: number): number {
   let lo = u0, hi = 1;
   let u = u0, l = l0;
-  const tol = 1e-14 * Math.max(segLen, 1e-300);
+  const tol = rel * Math.max(segLen, 1e-300);
   for (let i = 0; i < 100; i++) {
     const err = l - target;
     if (err > 0) hi = u;
@@ -91,7 +91,7 @@ export function parameterAtLength(curve: Curve, s: number): number {
   const target = Math.min(Math.max(s, 0), total);
   const k = segmentOfLength(tab.cumulative, target);
   const segLen = tab.cumulative[k + 1]! - tab.cumulative[k]!;
-  const u = segLen > 0 ? invertSegment(tab, k, target - tab.cumulative[k]!, 0, 0, segLen) : 0;
+  const u = segLen > 0 ? invertSegment(tab, k, target - tab.cumulative[k]!, 0, 0, segLen, 1e-14) : 0;
   return c.breaks[k]! + u * (c.breaks[k + 1]! - c.breaks[k]!);
 }
 
@@ -140,7 +140,8 @@ export function sampleByLength(curve: Curve, count: number, out?: Float64Array):
     const local = Math.min(target - tab.cumulative[k]!, segLen);
     if (i === count - 1) u = 1;
     else if (segLen > 0 && local > l) {
-      const nu = invertSegment(tab, k, local, u, l, segLen);
+      // 1e-12 of the segment in length is far inside the promised 1e-9 of the curve.
+      const nu = invertSegment(tab, k, local, u, l, segLen, 1e-12);
       u = nu;
       l = local;
     }

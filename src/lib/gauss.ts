@@ -48,7 +48,7 @@ const byAxis = Int8Array.from({ length: STEPS }, (_, j) => scanOrder(1 + j / PER
 /** Index into GAUSS_ORDERS of a rule that suffices for the axis (the cheapest, up to the table's step), or −1 if none does. */
 export function orderFor(axis: number): number {
   const j = (axis - 1) * PER_UNIT;
-  return j >= 0 && j < STEPS ? byAxis[j | 0]! : scanOrder(axis);
+  return j >= 0 && j < STEPS ? byAxis[j | 0]! : scanOrder(axis); // NaN: the scan gives −1
 }
 
 export interface GaussRule {

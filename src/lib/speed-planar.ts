@@ -16,7 +16,7 @@
  */
 import type { PolyCurve } from "./polynomial.js";
 import type { SegmentSpeeds } from "./speed-general.js";
-import { GAUSS_LAST, GAUSS_MIN_AXIS, gaussRules, orderFor, type GaussRule } from "./gauss.js";
+import { GAUSS_LAST, GAUSS_MIN_AXIS, ellipseAxis, gaussRules, orderFor, type GaussRule } from "./gauss.js";
 
 /** Roots closer to the real axis than this (in u) are cusps when they lie on [0, 1]. */
 const REAL = 1e-9;
@@ -26,23 +26,66 @@ export function isPlanarCubic(c: PolyCurve): boolean {
   return c.dimension <= 2 && c.degree <= 3 && !c.bern;
 }
 
-/**
- * A lower bound on |(zr, zi) − (p, 0)| without a square root: the Euclidean norm is at least
- * the larger component and at least their sum over √2.
- */
-function distanceBelow(zr: number, zi: number, p: number): number {
-  const x = Math.abs(zr - p), y = Math.abs(zi);
-  return Math.max(Math.max(x, y), (x + y) * Math.SQRT1_2);
+/** The ellipse axis of [a, b] through (zr, zi) (see gauss.ts), Infinity for NaN: no root. */
+function axisOf(zr: number, zi: number, a: number, b: number): number {
+  return zr !== zr ? Infinity : ellipseAxis(zr, zi, a, b);
 }
 
 /**
- * A lower bound on the semi-major axis, in half-widths, of the Bernstein ellipse of [a, b]
- * through (zr, zi) (Infinity for NaN, no root): (|z − a| + |z − b|)/(b − a). A lower bound only
- * ever picks a larger rule than needed.
+ * The first pass over planar cubic segments: the rule for each (−1: the careful path) and the
+ * number of segments per rule, counted in start[k + 2]. The smaller ellipse axis of [0, 1]
+ * through the two roots of D = A + B u + C u² decides; it is NaN when C or Q is 0 (a degenerate
+ * segment), and near 1 when a root lies on or near [0, 1] (a cusp), and both go the careful way.
+ * The arithmetic is quadraticRoots' without its branches (signs by multiplication, the minimum
+ * as (p + q − |p − q|)/2), since mispredicted branches cost more than all of it, and it is
+ * written out in the loop because a call with floating-point arguments that is not inlined
+ * boxes each of them.
  */
-function axisBelow(zr: number, zi: number, a: number, b: number): number {
-  if (zr !== zr) return Infinity;
-  return (distanceBelow(zr, zi, a) + distanceBelow(zr, zi, b)) / (b - a);
+function firstPass(coef: Float64Array, n: number, order: Int8Array, start: Int32Array): void {
+  for (let s = 0; s < n; s++) {
+    const b = 8 * s;
+    const ar = coef[b + 2]!, ai = coef[b + 3]!, br = 2 * coef[b + 4]!, bi = 2 * coef[b + 5]!, cr = 3 * coef[b + 6]!, ci = 3 * coef[b + 7]!;
+    const dr = br * br - bi * bi - 4 * (ar * cr - ai * ci);
+    const di = 2 * br * bi - 4 * (ar * ci + ai * cr);
+    const m = Math.sqrt(dr * dr + di * di);
+    const sr0 = Math.sqrt(0.5 * (m + dr));
+    const si0 = (di >= 0 ? 1 : -1) * Math.sqrt(0.5 * (m - dr));
+    const flip = br * sr0 + bi * si0 >= 0 ? 1 : -1;
+    const qr = -0.5 * (br + flip * sr0), qi = -0.5 * (bi + flip * si0);
+    const f1 = 1 / (cr * cr + ci * ci), f2 = 1 / (qr * qr + qi * qi);
+    const z1r = (qr * cr + qi * ci) * f1, z1i = (qi * cr - qr * ci) * f1;
+    const z2r = (ar * qr + ai * qi) * f2, z2i = (ai * qr - ar * qi) * f2;
+    const e1 = Math.sqrt(z1r * z1r + z1i * z1i) + Math.sqrt((z1r - 1) * (z1r - 1) + z1i * z1i);
+    const e2 = Math.sqrt(z2r * z2r + z2i * z2i) + Math.sqrt((z2r - 1) * (z2r - 1) + z2i * z2i);
+    const k = orderFor(0.5 * (e1 + e2 - Math.abs(e1 - e2)));
+    order[s] = k;
+    start[k + 2]!++;
+  }
+}
+
+/**
+ * The second pass: each rule's segments in a loop of their own, so that the inner loop runs
+ * the same number of times throughout a group (group g = k + 1 holds rule k; index[start[g − 1]
+ * … start[g] − 1] are its segments). Group 0, the careful path, is done by the caller.
+ */
+function secondPass(coef: Float64Array, index: Int32Array, start: Int32Array, rules: readonly GaussRule[], length: Float64Array): void {
+  let j = start[0]!;
+  for (let g = 1; g + 1 < start.length; g++) {
+    const end = start[g]!;
+    const rule = rules[g - 1]!;
+    const xs = rule.x, ws = rule.w, m = xs.length;
+    for (; j < end; j++) {
+      const s = index[j]!, b = 8 * s;
+      const x0 = coef[b + 2]!, y0 = coef[b + 3]!, x1 = 2 * coef[b + 4]!, y1 = 2 * coef[b + 5]!, x2 = 3 * coef[b + 6]!, y2 = 3 * coef[b + 7]!;
+      let sum = 0;
+      for (let i = 0; i < m; i++) {
+        const u = xs[i]!;
+        const dx = (x2 * u + x1) * u + x0, dy = (y2 * u + y1) * u + y0;
+        sum += ws[i]! * Math.sqrt(dx * dx + dy * dy);
+      }
+      length[s] = sum;
+    }
+  }
 }
 
 /**
@@ -90,6 +133,15 @@ function onInterval(re: number, im: number): boolean {
   return Math.abs(im) <= REAL && re >= -REAL && re <= 1 + REAL;
 }
 
+/** A lower bound on the distance from (re, im) to [0, 1], Infinity for NaN (no root). */
+function nearBelow(re: number, im: number): number {
+  if (re !== re) return Infinity;
+  return Math.max(re < 0 ? -re : re > 1 ? re - 1 : 0, Math.abs(im));
+}
+
+/** An axis beyond which the cheap bound is used as it is: three nodes or fewer suffice there. */
+const CHEAP_ENOUGH = 50;
+
 // Scratch space for the constructor's passes, grown as needed and never shrunk (allocating
 // large typed arrays on every call costs more than the integrals).
 let orderOf = new Int8Array(1024);
@@ -113,6 +165,10 @@ export class PlanarSpeeds implements SegmentSpeeds {
   #x0 = 0; #x1 = 0; #x2 = 0; #y0 = 0; #y1 = 0; #y2 = 0;
   #r0 = NaN; #i0 = NaN; #r1 = NaN; #i1 = NaN;
   #cut0 = 2; #cut1 = 2;
+  /** Its piece boundaries if it has more than one piece. */
+  #bounds: Float64Array | null = null;
+  /** A lower bound on the distance from its roots to [0, 1] (Infinity without roots). */
+  #near = Infinity;
 
   constructor(c: PolyCurve) {
     const coef = c.coef, dim = c.dimension;
@@ -150,38 +206,12 @@ export class PlanarSpeeds implements SegmentSpeeds {
     }
     const order = orderOf, index = bySize, length = lengthOf, start = groupStart;
     start.fill(0);
-    for (let s = 0; s < n; s++) {
-      const b = 8 * s;
-      quadraticRoots(coef[b + 2]!, coef[b + 3]!, 2 * coef[b + 4]!, 2 * coef[b + 5]!, 3 * coef[b + 6]!, 3 * coef[b + 7]!, found);
-      const r0 = found[0]!, i0 = found[1]!, r1 = found[2]!, i1 = found[3]!;
-      const k = onInterval(r0, i0) || onInterval(r1, i1) ? -1 : orderFor(Math.min(axisBelow(r0, i0, 0, 1), axisBelow(r1, i1, 0, 1)));
-      order[s] = k;
-      start[k + 2]!++;
-    }
+    firstPass(coef, n, order, start);
     // Group g = k + 1 holds the segments of rule k (group 0: the careful path).
     for (let g = 1; g < start.length; g++) start[g]! += start[g - 1]!;
     for (let s = 0; s < n; s++) index[start[order[s]! + 1]!++] = s;
-    let j = 0;
-    for (let g = 0; g + 1 < start.length; g++) {
-      const end = start[g]!;
-      if (g === 0) {
-        for (; j < end; j++) length[index[j]!] = this.#whole(index[j]!);
-        continue;
-      }
-      const rule = this.#rules[g - 1]!;
-      const xs = rule.x, ws = rule.w, m = xs.length;
-      for (; j < end; j++) {
-        const b = 8 * index[j]!;
-        const x0 = coef[b + 2]!, y0 = coef[b + 3]!, x1 = 2 * coef[b + 4]!, y1 = 2 * coef[b + 5]!, x2 = 3 * coef[b + 6]!, y2 = 3 * coef[b + 7]!;
-        let sum = 0;
-        for (let i = 0; i < m; i++) {
-          const u = xs[i]!;
-          const dx = (x2 * u + x1) * u + x0, dy = (y2 * u + y1) * u + y0;
-          sum += ws[i]! * Math.sqrt(dx * dx + dy * dy);
-        }
-        length[index[j]!] = sum;
-      }
-    }
+    for (let j = 0; j < start[0]!; j++) length[index[j]!] = this.#whole(index[j]!);
+    secondPass(coef, index, start, this.#rules, length);
     let total = 0;
     for (let s = 0; s < n; s++) {
       total += length[s]!;
@@ -210,6 +240,8 @@ export class PlanarSpeeds implements SegmentSpeeds {
     this.#cut0 = this.#cut1 = 2;
     this.#root(found[0]!, found[1]!);
     this.#root(found[2]!, found[3]!);
+    this.#bounds = this.#split.get(s) ?? null;
+    this.#near = Math.min(nearBelow(this.#r0, this.#i0), nearBelow(this.#r1, this.#i1));
   }
 
   /** Files a root of D: a cusp if it lies on [0, 1], else a singularity of the speed. */
@@ -236,7 +268,17 @@ export class PlanarSpeeds implements SegmentSpeeds {
 
   /** The axis of the ellipse of [a, b] that the segment at hand's roots allow. */
   #axis(a: number, b: number): number {
-    return Math.min(axisBelow(this.#r0, this.#i0, a, b), axisBelow(this.#r1, this.#i1, a, b));
+    return Math.min(axisOf(this.#r0, this.#i0, a, b), axisOf(this.#r1, this.#i1, a, b));
+  }
+
+  /**
+   * The same for a part [a, b] of a piece, first by a cheaper bound: every root is at least
+   * `near` from [a, b], so the distance sum over the width is at least 2·near/(b − a). Newton
+   * steps integrate over ever shorter intervals, for which that already allows the smallest rules.
+   */
+  #partAxis(a: number, b: number): number {
+    const cheap = (2 * this.#near) / (b - a);
+    return cheap >= CHEAP_ENOUGH ? cheap : this.#axis(a, b);
   }
 
   /** The length of segment s, and its pieces if it needs more than one. */
@@ -253,7 +295,8 @@ export class PlanarSpeeds implements SegmentSpeeds {
       total += this.#refine(a, b, 0, bounds);
       a = b;
     }
-    this.#split.set(s, new Float64Array(bounds));
+    this.#bounds = new Float64Array(bounds);
+    this.#split.set(s, this.#bounds);
     return total;
   }
 
@@ -268,7 +311,7 @@ export class PlanarSpeeds implements SegmentSpeeds {
       out.push(b);
       return this.#integrate(orderFor(axis), a, b);
     }
-    const at = axisBelow(this.#r1, this.#i1, a, b) < axisBelow(this.#r0, this.#i0, a, b) ? this.#r1 : this.#r0;
+    const at = axisOf(this.#r1, this.#i1, a, b) < axisOf(this.#r0, this.#i0, a, b) ? this.#r1 : this.#r0;
     const w = b - a;
     const m = at > a + 0.25 * w && at < b - 0.25 * w ? at : a + 0.5 * w;
     return this.#refine(a, m, depth + 1, out) + this.#refine(m, b, depth + 1, out);
@@ -298,12 +341,12 @@ export class PlanarSpeeds implements SegmentSpeeds {
 
   length(s: number, a: number, b: number): number {
     this.#load(s);
-    const bounds = this.#split.get(s);
-    if (!bounds) return this.#integrate(orderFor(this.#axis(a, b)), a, b);
+    const bounds = this.#bounds;
+    if (!bounds) return this.#integrate(orderFor(this.#partAxis(a, b)), a, b);
     let total = 0;
     for (let i = 0; i + 1 < bounds.length; i++) {
       const lo = Math.max(a, bounds[i]!), hi = Math.min(b, bounds[i + 1]!);
-      if (hi > lo) total += this.#integrate(orderFor(this.#axis(lo, hi)), lo, hi);
+      if (hi > lo) total += this.#integrate(orderFor(this.#partAxis(lo, hi)), lo, hi);
     }
     return total;
   }
