@@ -48,36 +48,6 @@ export function arcLength(curve: Curve, t0?: number, t1?: number): number {
 }
 
 /**
- * Solves L(u) = target within segment s for u, where L(u) = ∫₀ᵘ|f′| and L(u0) = l0 is known
- * for a starting u0 ≤ the solution. Newton's method on L with the speed as derivative, the
- * first step taken from the known point (so it needs no integral) and each later step
- * integrating only from the previous iterate; kept inside a shrinking bracket, bisecting when
- * a step would leave it (cusps, flat speed).
- */
-function invertSegment(sp: SegmentSpeeds, s: number, target: number, u0: number, l0: number, segLen: number, rel: number): number {
-  let lo = u0, hi = 1;
-  let u = u0, l = l0;
-  const tol = rel * Math.max(segLen, 1e-300);
-  for (let i = 0; i < 100; i++) {
-    const err = l - target;
-    if (err > 0) hi = u;
-    else lo = u;
-    if (Math.abs(err) <= tol || hi - lo <= 1e-15) break;
-    const v = sp.speed(s, u);
-    let next = v > 0 ? u - err / v : NaN;
-    if (!(next > lo && next < hi)) {
-      // No usable Newton step: from the start, assume the speed is even over the rest of the
-      // segment; later, bisect.
-      next = i === 0 && segLen > l0 ? u0 + ((target - l0) / (segLen - l0)) * (1 - u0) : 0.5 * (lo + hi);
-      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    }
-    l += next > u ? sp.length(s, u, next) : -sp.length(s, next, u);
-    u = next;
-  }
-  return u;
-}
-
-/**
  * The parameter t at which the arc length from the start of the domain equals s, to about
  * 1e-12 of the domain's width. s outside [0, length] is a RangeError.
  */
@@ -91,7 +61,7 @@ export function parameterAtLength(curve: Curve, s: number): number {
   const target = Math.min(Math.max(s, 0), total);
   const k = segmentOfLength(tab.cumulative, target);
   const segLen = tab.cumulative[k + 1]! - tab.cumulative[k]!;
-  const u = segLen > 0 ? invertSegment(tab, k, target - tab.cumulative[k]!, 0, 0, segLen, 1e-14) : 0;
+  const u = segLen > 0 ? tab.invert(k, target - tab.cumulative[k]!, 0, 0, segLen, 1e-14) : 0;
   return c.breaks[k]! + u * (c.breaks[k + 1]! - c.breaks[k]!);
 }
 
@@ -141,7 +111,7 @@ export function sampleByLength(curve: Curve, count: number, out?: Float64Array):
     if (i === count - 1) u = 1;
     else if (segLen > 0 && local > l) {
       // 1e-12 of the segment in length is far inside the promised 1e-9 of the curve.
-      const nu = invertSegment(tab, k, local, u, l, segLen, 1e-12);
+      const nu = tab.invert(k, local, u, l, segLen, 1e-12);
       u = nu;
       l = local;
     }

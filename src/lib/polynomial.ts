@@ -198,6 +198,15 @@ export class PolyCurve implements Curve {
     const base = s * (deg + 1) * dim;
     if (this.bern) return this.#evalBernstein(base, u, m, out, offset);
     const coef = this.coef;
+    if (m === 0) {
+      // Plain Horner: the positions that sampling and drawing ask for most.
+      for (let c = 0; c < dim; c++) {
+        let v = coef[base + deg * dim + c]!;
+        for (let r = deg - 1; r >= 0; r--) v = v * u + coef[base + r * dim + c]!;
+        out[offset + c] = v;
+      }
+      return out;
+    }
     for (let c = 0; c < dim; c++) {
       let v = 0;
       for (let r = deg; r >= m; r--) v = v * u + falling(r, m) * coef[base + r * dim + c]!;

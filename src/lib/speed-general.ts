@@ -19,7 +19,43 @@ export interface SegmentSpeeds {
   length(s: number, a: number, b: number): number;
   /** cumulative[k] = length of segments 0 … k−1; cumulative[segments] = total. */
   readonly cumulative: ArrayLike<number>;
+  /**
+   * The u in segment s at which ∫₀ᵘ|f′| = target, given a u0 ≤ the solution whose length l0
+   * is known, to rel·segLen in length (segLen: the segment's length).
+   */
+  invert(s: number, target: number, u0: number, l0: number, segLen: number, rel: number): number;
 }
+
+/**
+ * Solves L(u) = target within segment s for u, where L(u) = ∫₀ᵘ|f′| and L(u0) = l0 is known
+ * for a starting u0 ≤ the solution. Newton's method on L with the speed as derivative, the
+ * first step taken from the known point (so it needs no integral) and each later step
+ * integrating only from the previous iterate; kept inside a shrinking bracket, bisecting when
+ * a step would leave it (cusps, flat speed).
+ */
+export function newtonInvert(sp: SegmentSpeeds, s: number, target: number, u0: number, l0: number, segLen: number, rel: number): number {
+  let lo = u0, hi = 1;
+  let u = u0, l = l0;
+  const tol = rel * Math.max(segLen, 1e-300);
+  for (let i = 0; i < 100; i++) {
+    const err = l - target;
+    if (err > 0) hi = u;
+    else lo = u;
+    if (Math.abs(err) <= tol || hi - lo <= 1e-15) break;
+    const v = sp.speed(s, u);
+    let next = v > 0 ? u - err / v : NaN;
+    if (!(next > lo && next < hi)) {
+      // No usable Newton step: from the start, assume the speed is even over the rest of the
+      // segment; later, bisect.
+      next = i === 0 && segLen > l0 ? u0 + ((target - l0) / (segLen - l0)) * (1 - u0) : 0.5 * (lo + hi);
+      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    }
+    l += next > u ? sp.length(s, u, next) : -sp.length(s, next, u);
+    u = next;
+  }
+  return u;
+}
+
 
 // Gauss–Kronrod 15-point nodes on [−1, 1] (positive half) and weights; the 7-point Gauss
 // rule uses every other node.
@@ -85,6 +121,10 @@ export class GeneralSpeeds implements SegmentSpeeds {
       s2 += v * v;
     }
     return Math.sqrt(s2);
+  }
+
+  invert(s: number, target: number, u0: number, l0: number, segLen: number, rel: number): number {
+    return newtonInvert(this, s, target, u0, l0, segLen, rel);
   }
 
   length(s: number, a: number, b: number): number {

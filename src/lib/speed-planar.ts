@@ -15,7 +15,7 @@
  * by length visits the segments in order.
  */
 import type { PolyCurve } from "./polynomial.js";
-import type { SegmentSpeeds } from "./speed-general.js";
+import { newtonInvert, type SegmentSpeeds } from "./speed-general.js";
 import { GAUSS_LAST, GAUSS_MIN_AXIS, ellipseAxis, gaussRules, orderFor, type GaussRule } from "./gauss.js";
 
 /** Roots closer to the real axis than this (in u) are cusps when they lie on [0, 1]. */
@@ -337,6 +337,36 @@ export class PlanarSpeeds implements SegmentSpeeds {
     const dx = (this.#x2 * u + this.#x1) * u + this.#x0;
     const dy = (this.#y2 * u + this.#y1) * u + this.#y0;
     return Math.sqrt(dx * dx + dy * dy);
+  }
+
+  /**
+   * newtonInvert's iteration written out for a segment of one piece (the common case), so
+   * that the speed and the integrals inline and nothing is boxed between steps.
+   */
+  invert(s: number, target: number, u0: number, l0: number, segLen: number, rel: number): number {
+    this.#load(s);
+    if (this.#bounds) return newtonInvert(this, s, target, u0, l0, segLen, rel);
+    const x0 = this.#x0, x1 = this.#x1, x2 = this.#x2, y0 = this.#y0, y1 = this.#y1, y2 = this.#y2;
+    let lo = u0, hi = 1;
+    let u = u0, l = l0;
+    const tol = rel * Math.max(segLen, 1e-300);
+    for (let i = 0; i < 100; i++) {
+      const err = l - target;
+      if (err > 0) hi = u;
+      else lo = u;
+      if (Math.abs(err) <= tol || hi - lo <= 1e-15) break;
+      const dx = (x2 * u + x1) * u + x0, dy = (y2 * u + y1) * u + y0;
+      const v = Math.sqrt(dx * dx + dy * dy);
+      let next = v > 0 ? u - err / v : NaN;
+      if (!(next > lo && next < hi)) {
+        next = i === 0 && segLen > l0 ? u0 + ((target - l0) / (segLen - l0)) * (1 - u0) : 0.5 * (lo + hi);
+        if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+      }
+      if (next > u) l += this.#integrate(orderFor(this.#partAxis(u, next)), u, next);
+      else l -= this.#integrate(orderFor(this.#partAxis(next, u)), next, u);
+      u = next;
+    }
+    return u;
   }
 
   length(s: number, a: number, b: number): number {
