@@ -34,29 +34,15 @@ function axisOf(zr: number, zi: number, a: number, b: number): number {
 /**
  * The first pass over planar cubic segments: the rule for each (−1: the careful path) and the
  * number of segments per rule, counted in start[k + 2]. The smaller ellipse axis of [0, 1]
- * through the two roots of D = A + B u + C u² decides; it is NaN when C or Q is 0 (a degenerate
- * segment), and near 1 when a root lies on or near [0, 1] (a cusp), and both go the careful way.
- * The arithmetic is quadraticRoots' without its branches (signs by multiplication, the minimum
- * as (p + q − |p − q|)/2), since mispredicted branches cost more than all of it, and it is
- * written out in the loop because a call with floating-point arguments that is not inlined
- * boxes each of them.
+ * through the two roots of D decides. It is near 1 when a root lies on or near [0, 1] (a
+ * cusp), and NaN for a missing root (a degenerate segment); both go the careful way. The
+ * minimum is taken as (p + q − |p − q|)/2: a mispredicted branch costs more than the arithmetic.
  */
 function firstPass(coef: Float64Array, n: number, order: Int8Array, start: Int32Array): void {
   for (let s = 0; s < n; s++) {
     const b = 8 * s;
-    const ar = coef[b + 2]!, ai = coef[b + 3]!, br = 2 * coef[b + 4]!, bi = 2 * coef[b + 5]!, cr = 3 * coef[b + 6]!, ci = 3 * coef[b + 7]!;
-    const dr = br * br - bi * bi - 4 * (ar * cr - ai * ci);
-    const di = 2 * br * bi - 4 * (ar * ci + ai * cr);
-    const m = Math.sqrt(dr * dr + di * di);
-    const sr0 = Math.sqrt(0.5 * (m + dr));
-    const si0 = (di >= 0 ? 1 : -1) * Math.sqrt(0.5 * (m - dr));
-    const flip = br * sr0 + bi * si0 >= 0 ? 1 : -1;
-    const qr = -0.5 * (br + flip * sr0), qi = -0.5 * (bi + flip * si0);
-    const f1 = 1 / (cr * cr + ci * ci), f2 = 1 / (qr * qr + qi * qi);
-    const z1r = (qr * cr + qi * ci) * f1, z1i = (qi * cr - qr * ci) * f1;
-    const z2r = (ar * qr + ai * qi) * f2, z2i = (ai * qr - ar * qi) * f2;
-    const e1 = Math.sqrt(z1r * z1r + z1i * z1i) + Math.sqrt((z1r - 1) * (z1r - 1) + z1i * z1i);
-    const e2 = Math.sqrt(z2r * z2r + z2i * z2i) + Math.sqrt((z2r - 1) * (z2r - 1) + z2i * z2i);
+    quadraticRoots(coef[b + 2]!, coef[b + 3]!, 2 * coef[b + 4]!, 2 * coef[b + 5]!, 3 * coef[b + 6]!, 3 * coef[b + 7]!, found);
+    const e1 = ellipseAxis(found[0]!, found[1]!, 0, 1), e2 = ellipseAxis(found[2]!, found[3]!, 0, 1);
     const k = orderFor(0.5 * (e1 + e2 - Math.abs(e1 - e2)));
     order[s] = k;
     start[k + 2]!++;
@@ -89,43 +75,27 @@ function secondPass(coef: Float64Array, index: Int32Array, start: Int32Array, ru
 }
 
 /**
- * The roots of D(u) = A + B u + C u² (complex coefficients) into out as [re, im, re, im], NaN
- * where there is none: Q = −(B + S)/2 with S = ±√(B² − 4AC) of the sign that adds to B (so
- * nothing cancels), z₁ = Q/C, z₂ = A/Q.
+ * The roots of D(u) = A + B u + C u² (complex coefficients) into out as [re, im, re, im]:
+ * Q = −(B + S)/2 with S = ±√(B² − 4AC) of the sign that adds to B (so nothing cancels),
+ * z₁ = Q/C, z₂ = A/Q. A root that does not exist (C = 0, or Q = 0) comes out NaN or infinite.
+ * No branches: the signs are chosen by multiplication, since this runs once per segment and a
+ * mispredicted branch costs more than all of the arithmetic; small enough to be inlined, so
+ * that its arguments are not boxed.
  */
 function quadraticRoots(ar: number, ai: number, br: number, bi: number, cr: number, ci: number, out: Float64Array): void {
   const dr = br * br - bi * bi - 4 * (ar * cr - ai * ci);
   const di = 2 * br * bi - 4 * (ar * ci + ai * cr);
-  // √(dr + i·di), the larger component first so that the other does not cancel.
+  // √(dr + i·di) = (sr, si): both parts from the modulus, si with the sign of di.
   const m = Math.sqrt(dr * dr + di * di);
-  let sr = 0, si = 0;
-  if (m > 0 && dr >= 0) {
-    sr = Math.sqrt(0.5 * (m + dr));
-    si = di / (2 * sr);
-  } else if (m > 0) {
-    si = di < 0 ? -Math.sqrt(0.5 * (m - dr)) : Math.sqrt(0.5 * (m - dr));
-    sr = di / (2 * si);
-  }
-  if (br * sr + bi * si < 0) {
-    sr = -sr;
-    si = -si;
-  }
-  const qr = -0.5 * (br + sr), qi = -0.5 * (bi + si);
-  const cm = cr * cr + ci * ci, qm = qr * qr + qi * qi;
-  out[0] = out[1] = out[2] = out[3] = NaN;
-  if (cm > 0 && qm > 0) {
-    const f = 1 / cm; // Q / C
-    out[0] = (qr * cr + qi * ci) * f;
-    out[1] = (qi * cr - qr * ci) * f;
-  }
-  if (qm > 0) {
-    const f = 1 / qm; // A / Q
-    out[2] = (ar * qr + ai * qi) * f;
-    out[3] = (ai * qr - ar * qi) * f;
-  } else if (cm > 0) {
-    out[2] = 0; // B = 0 and A = 0: D = C u², a double root at 0
-    out[3] = 0;
-  }
+  const sr = Math.sqrt(0.5 * (m + dr));
+  const si = (di >= 0 ? 1 : -1) * Math.sqrt(0.5 * (m - dr));
+  const flip = br * sr + bi * si >= 0 ? 1 : -1;
+  const qr = -0.5 * (br + flip * sr), qi = -0.5 * (bi + flip * si);
+  const f1 = 1 / (cr * cr + ci * ci), f2 = 1 / (qr * qr + qi * qi);
+  out[0] = (qr * cr + qi * ci) * f1; // Q / C
+  out[1] = (qi * cr - qr * ci) * f1;
+  out[2] = (ar * qr + ai * qi) * f2; // A / Q
+  out[3] = (ai * qr - ar * qi) * f2;
 }
 
 /** Whether a root (re, im) lies on [0, 1] up to REAL: a cusp, not a singularity. */
