@@ -131,21 +131,30 @@ const meta = { date: new Date().toISOString(), command: `npm run bench${process.
 const fmt = (x: number | null, digits = 1) => (x === null ? "—" : x >= 100 ? x.toFixed(0) : x.toFixed(digits));
 const fmtErr = (x: number) => (Number.isFinite(x) ? (x === 0 ? "0" : x.toExponential(1)) : String(x));
 
+/** Markdown table cells cannot hold a bare pipe. */
+const cell = (s: string) => s.replace(/\|/g, "\\|");
+
 function markdown(): string {
   const lines: string[] = [];
   lines.push(`Run of ${meta.date.slice(0, 10)}: \`${meta.command}\` — ${machine.cpu}, ${machine.cores} cores, Node ${machine.node}; ${rounds} rounds, order rotated each round, ${time} ms per task and round.`);
+  lines.push("");
+  lines.push("| workload | curvelab, through the public API | × baseline | target |");
+  lines.push("|---|---|---:|---:|");
+  for (const r of results.filter((x) => x.target !== null)) {
+    lines.push(`| ${r.workload} | ${cell(r.name)} | ${r.ratio === null ? "not timed" : r.ratio.toFixed(2)} | ≤ ${r.target} ${r.meetsTarget ? "✓" : "✗"} |`);
+  }
   lines.push("");
   const workloads = [...new Set(results.map((r) => r.workload))];
   for (const w of workloads) {
     const rs = results.filter((r) => r.workload === w);
     lines.push(`### ${w}`);
     lines.push("");
-    lines.push(`| implementation | ns per ${rs[0]!.unit} | × baseline | target | error (${rs[0]!.errorUnit}) |`);
+    lines.push(`| implementation | ns per ${rs[0]!.unit} | × baseline | target | error (${cell(rs[0]!.errorUnit)}) |`);
     lines.push("|---|---:|---:|---:|---:|");
     for (const r of rs) {
       const target = r.target === null ? "" : `≤ ${r.target} ${r.meetsTarget ? "✓" : "✗"}`;
       const ratio = r.kind === "baseline" ? "1" : r.ratio === null ? (r.notTimed ? "not timed" : "—") : r.ratio.toFixed(2);
-      lines.push(`| ${r.name} | ${fmt(r.nsPerUnit)} | ${ratio} | ${target} | ${fmtErr(r.error)} |`);
+      lines.push(`| ${cell(r.name)} | ${fmt(r.nsPerUnit)} | ${ratio} | ${target} | ${fmtErr(r.error)} |`);
     }
     const notes = rs.filter((r) => r.note || r.notTimed);
     if (notes.length) {

@@ -219,7 +219,7 @@ function w4(inputs: Inputs): Entry[] {
   const buf = new Float64Array(2 * count);
   const lenErr = (f: () => number) => () => Math.abs(f() - total) / total;
   const posErr = (f: () => Float64Array) => () => ref.maxDistance(f(), spacedRef(), count) / total;
-  const LE = "|L − L_ref| / L_ref";
+  const LE = "relative length error";
   const PE = "max distance / length";
 
   let fresh = bezierSpline(chain);
