@@ -11,8 +11,8 @@
  * the whole interval's (the Green's function of a smaller set is larger), so ρ only grows.
  */
 
-/** The orders available, ascending: every n from 2 to 24, so that no rule is larger than needed. */
-export const GAUSS_ORDERS: readonly number[] = Array.from({ length: 23 }, (_, k) => k + 2);
+/** The orders available, ascending: every n from 2 to 48, so that no rule is larger than needed. */
+export const GAUSS_ORDERS: readonly number[] = Array.from({ length: 47 }, (_, k) => k + 2);
 
 /** Relative error asked of every rule application. */
 export const GAUSS_TOLERANCE = 1e-12;
