@@ -71,10 +71,11 @@ if (existsSync(join(root, "index.html")) && existsSync(join(root, "src/ui/main.t
 }
 
 // Peers, for scale (no budget): what the benchmark's peers cost for the curve features it uses.
-await entry("three.js curve classes, deep imports", null, null,
-  ["CubicBezierCurve", "CatmullRomCurve3", "CurvePath"].map((c) => `export { ${c} } from "three/src/extras/${c === "CurvePath" ? "core" : "curves"}/${c}.js";`).join("\n") +
-  `\nexport { NURBSCurve } from "three/examples/jsm/curves/NURBSCurve.js";`);
-await entry("three.js curve classes from 'three'", null, null, `export { CubicBezierCurve, CatmullRomCurve3, CurvePath } from "three";`);
+const threeClasses = ["CubicBezierCurve", "CatmullRomCurve3", "CurvePath"];
+await entry("three.js CubicBezierCurve, CatmullRomCurve3, CurvePath (deep imports)", null, null,
+  threeClasses.map((c) => `export { ${c} } from "three/src/extras/${c === "CurvePath" ? "core" : "curves"}/${c}.js";`).join("\n"));
+await entry("three.js, the same three classes from 'three'", null, null, `export { ${threeClasses.join(", ")} } from "three";`);
+await entry("three.js NURBSCurve (examples/jsm)", null, null, `export { NURBSCurve } from "three/examples/jsm/curves/NURBSCurve.js";`);
 await entry("bezier-js", null, null, `export { Bezier } from "bezier-js";`);
 await entry("verb-nurbs", null, null, `export { default } from "verb-nurbs";`);
 await entry("d3-shape curves (basis, Catmull-Rom, cardinal, natural)", null, null, `export { curveBasis, curveCatmullRom, curveCardinal, curveNatural } from "d3-shape";`);
