@@ -83,6 +83,15 @@ function secondPass(coef: Float64Array, index: Int32Array, start: Int32Array, ru
  * that its arguments are not boxed.
  */
 function quadraticRoots(ar: number, ai: number, br: number, bi: number, cr: number, ci: number, out: Float64Array): void {
+  // The roots do not change when D is scaled: scale it to size 1, so that the products below
+  // neither overflow nor underflow for curves drawn at any scale (D ≡ 0 gives NaN: no roots).
+  const f = 1 / (Math.abs(ar) + Math.abs(ai) + Math.abs(br) + Math.abs(bi) + Math.abs(cr) + Math.abs(ci));
+  ar *= f;
+  ai *= f;
+  br *= f;
+  bi *= f;
+  cr *= f;
+  ci *= f;
   const dr = br * br - bi * bi - 4 * (ar * cr - ai * ci);
   const di = 2 * br * bi - 4 * (ar * ci + ai * cr);
   // √(dr + i·di) = (sr, si): both parts from the modulus, si with the sign of di.

@@ -75,6 +75,15 @@ describe("arc length of planar cubics", () => {
     expect(arcLength(bezier([[0, 0], [1, 1], [2, 2], [3, 3]]))).toBeCloseTo(3 * Math.SQRT2, 14);
   });
 
+  it("scales with the curve from 1e-150 to 1e150", () => {
+    const p: Pt[] = [[0, 0], [1, 2], [3, -1], [4, 1]];
+    const base = arcLength(bezier(p));
+    for (const k of [1e-150, 1e-60, 1e-8, 1e8, 1e60, 1e150]) {
+      const scaled = arcLength(bezier(p.map(([x, y]) => [x * k, y * k])));
+      expect(Math.abs(scaled / k - base) / base).toBeLessThan(1e-14);
+    }
+  });
+
   it("adds up over any split of the domain", () => {
     const c = bezierSpline(bezierChain(40, 9, 1.2));
     const total = arcLength(c);
