@@ -41,7 +41,9 @@ function axisOf(zr: number, zi: number, a: number, b: number): number {
 function firstPass(coef: Float64Array, n: number, order: Int8Array, start: Int32Array): void {
   for (let s = 0; s < n; s++) {
     const b = 8 * s;
-    quadraticRoots(coef[b + 2]!, coef[b + 3]!, 2 * coef[b + 4]!, 2 * coef[b + 5]!, 3 * coef[b + 6]!, 3 * coef[b + 7]!, found);
+    const ar = coef[b + 2]!, ai = coef[b + 3]!, br = 2 * coef[b + 4]!, bi = 2 * coef[b + 5]!, cr = 3 * coef[b + 6]!, ci = 3 * coef[b + 7]!;
+    const f = sizeOf(ar, ai, br, bi, cr, ci);
+    quadraticRoots(f * ar, f * ai, f * br, f * bi, f * cr, f * ci, found);
     const e1 = ellipseAxis(found[0]!, found[1]!, 0, 1), e2 = ellipseAxis(found[2]!, found[3]!, 0, 1);
     const k = orderFor(0.5 * (e1 + e2 - Math.abs(e1 - e2)));
     order[s] = k;
@@ -80,18 +82,10 @@ function secondPass(coef: Float64Array, index: Int32Array, start: Int32Array, ru
  * z₁ = Q/C, z₂ = A/Q. A root that does not exist (C = 0, or Q = 0) comes out NaN or infinite.
  * No branches: the signs are chosen by multiplication, since this runs once per segment and a
  * mispredicted branch costs more than all of the arithmetic; small enough to be inlined, so
- * that its arguments are not boxed.
+ * that its arguments are not boxed. Callers scale D to size 1 first (see sizeOf): the roots do
+ * not change, and the products here then neither overflow nor underflow at any scale.
  */
 function quadraticRoots(ar: number, ai: number, br: number, bi: number, cr: number, ci: number, out: Float64Array): void {
-  // The roots do not change when D is scaled: scale it to size 1, so that the products below
-  // neither overflow nor underflow for curves drawn at any scale (D ≡ 0 gives NaN: no roots).
-  const f = 1 / (Math.abs(ar) + Math.abs(ai) + Math.abs(br) + Math.abs(bi) + Math.abs(cr) + Math.abs(ci));
-  ar *= f;
-  ai *= f;
-  br *= f;
-  bi *= f;
-  cr *= f;
-  ci *= f;
   const dr = br * br - bi * bi - 4 * (ar * cr - ai * ci);
   const di = 2 * br * bi - 4 * (ar * ci + ai * cr);
   // √(dr + i·di) = (sr, si): both parts from the modulus, si with the sign of di.
@@ -105,6 +99,11 @@ function quadraticRoots(ar: number, ai: number, br: number, bi: number, cr: numb
   out[1] = (qi * cr - qr * ci) * f1;
   out[2] = (ar * qr + ai * qi) * f2; // A / Q
   out[3] = (ai * qr - ar * qi) * f2;
+}
+
+/** 1/(the sum of the magnitudes of D's coefficients); Infinity for D ≡ 0, whose roots then come out NaN. */
+function sizeOf(ar: number, ai: number, br: number, bi: number, cr: number, ci: number): number {
+  return 1 / (Math.abs(ar) + Math.abs(ai) + Math.abs(br) + Math.abs(bi) + Math.abs(cr) + Math.abs(ci));
 }
 
 /** Whether a root (re, im) lies on [0, 1] up to REAL: a cusp, not a singularity. */
@@ -214,7 +213,8 @@ export class PlanarSpeeds implements SegmentSpeeds {
     const ci = dim === 2 && deg >= 3 ? 3 * coef[base + 3 * dim + 1]! : 0;
     this.#x0 = ar; this.#x1 = br; this.#x2 = cr;
     this.#y0 = ai; this.#y1 = bi; this.#y2 = ci;
-    quadraticRoots(ar, ai, br, bi, cr, ci, found);
+    const f = sizeOf(ar, ai, br, bi, cr, ci);
+    quadraticRoots(f * ar, f * ai, f * br, f * bi, f * cr, f * ci, found);
     this.#r0 = this.#i0 = this.#r1 = this.#i1 = NaN;
     this.#cut0 = this.#cut1 = 2;
     this.#root(found[0]!, found[1]!);
