@@ -81,6 +81,11 @@ function checkConstraints(constraints: readonly Constraint[]): void {
  */
 export function constraintMatrix(constraints: readonly Constraint[]): number[][] {
   checkConstraints(constraints);
+  return rows(constraints);
+}
+
+/** The rows of C, for constraints already known to be well formed. */
+function rows(constraints: readonly Constraint[]): number[][] {
   const size = constraints.length;
   return constraints.map(({ u, derivative = 0 }) => {
     const row = new Array<number>(size).fill(0);
@@ -89,6 +94,12 @@ export function constraintMatrix(constraints: readonly Constraint[]): number[][]
     }
     return row;
   });
+}
+
+/** C⁻¹ · mix (the identity when omitted), cleaned of rounding noise around 0; null when C is singular. */
+function invert(c: number[][], mix: Matrix | undefined): number[][] | null {
+  const b = solve(c, mix ?? c.map((_, i) => c.map((__, j) => (i === j ? 1 : 0))));
+  return b && b.map((row) => row.map(cleanZero));
 }
 
 /**
@@ -102,10 +113,7 @@ export function constraintMatrix(constraints: readonly Constraint[]): number[][]
 export function basisMatrix(constraints: readonly Constraint[], mix?: Matrix): number[][] {
   const c = constraintMatrix(constraints);
   const size = c.length;
-  let rhs: Matrix;
-  if (mix === undefined) {
-    rhs = c.map((_, i) => c.map((__, j) => (i === j ? 1 : 0)));
-  } else {
+  if (mix !== undefined) {
     if (!Array.isArray(mix) || mix.length !== size) {
       throw new RangeError(`mix must have one row per constraint (${size}), got ${describe(mix)}`);
     }
@@ -116,16 +124,27 @@ export function basisMatrix(constraints: readonly Constraint[], mix?: Matrix): n
       }
       row.forEach((x, j) => finite(x, `mix[${i}][${j}]`));
     });
-    rhs = mix;
   }
-  const b = solve(c, rhs);
+  const b = invert(c, mix);
   if (b === null) {
     const dep = firstDependentRow(c);
     // solve() and the dependency search use the same threshold, so dep is found; the
     // fallback keeps the error informative even if they were to disagree at the margin.
     throw new SingularConstraintsError(constraints, dep?.dependent ?? size - 1, dep?.on ?? [], dep?.coefficients ?? []);
   }
-  return b.map((row) => row.map(cleanZero));
+  return b;
+}
+
+/**
+ * The same engine for the constraint sets the families build themselves (well formed by
+ * construction): no input checks and no dependency analysis, so that a program importing
+ * one family does not carry the explanation machinery of the constraint lab.
+ * @internal
+ */
+export function familyBasis(constraints: readonly Constraint[], mix?: Matrix): number[][] {
+  const b = invert(rows(constraints), mix);
+  if (b === null) throw new RangeError(`the constraints ${constraints.map(constraintLabel).join(", ")} do not fix the polynomial`);
+  return b;
 }
 
 /** Turns −0 and values within rounding of 0 relative to 1 into 0, and leaves others alone. */

@@ -4,7 +4,7 @@
  * elevation.
  */
 import type { Constraint, Point } from "../types.js";
-import { basisMatrix, taylorConstraints } from "../constraints.js";
+import { familyBasis, taylorConstraints } from "../constraints.js";
 import { PolyCurve, type PieceSpec } from "../polynomial.js";
 import { finite, integer, points as checkPoints } from "../validate.js";
 
@@ -54,7 +54,7 @@ export function bezierBasis(degree: number): number[][] {
   let b = bezierBases.get(degree);
   if (!b) {
     const { constraints, mix } = bezierConstraints(degree);
-    b = basisMatrix(constraints, mix).map((row) =>
+    b = familyBasis(constraints, mix).map((row) =>
       row.map((x) => {
         const r = Math.round(x);
         if (Math.abs(r - x) > 1e-9 * Math.max(1, Math.abs(x))) throw new Error(`Bézier basis of degree ${degree}: entry ${x} is not an integer`);

@@ -8,7 +8,7 @@
  * active and sum to one (§6.3's "useful range").
  */
 import type { Point } from "../types.js";
-import { basisMatrix, taylorConstraints } from "../constraints.js";
+import { familyBasis, taylorConstraints } from "../constraints.js";
 import { BERNSTEIN_ABOVE, PolyCurve, type PieceSpec } from "../polynomial.js";
 import { describe, finite, integer, points as checkPoints } from "../validate.js";
 
@@ -124,7 +124,7 @@ export function spanBasis(knots: readonly number[], order: number, j: number): n
   if (!mix.every((row) => row.every(Number.isFinite))) {
     throw new RangeError(`the knot span [${knots[j]}, ${knots[j + 1]}] is too short to evaluate (width ${h})`);
   }
-  return basisMatrix(taylorConstraints(p), mix);
+  return familyBasis(taylorConstraints(p), mix);
 }
 
 export interface BSplineOptions {

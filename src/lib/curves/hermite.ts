@@ -4,7 +4,7 @@
  * f(0), f′(0), f(1), f′(1).
  */
 import type { Point } from "../types.js";
-import { CONSTRAINTS, basisMatrix } from "../constraints.js";
+import { CONSTRAINTS, familyBasis } from "../constraints.js";
 import { PolyCurve, type PieceSpec } from "../polynomial.js";
 import { increasing, points as checkPoints } from "../validate.js";
 
@@ -12,13 +12,13 @@ let hermiteBasisCache: number[][] | null = null;
 
 /** The §3.3 Hermite basis matrix, derived once by the constraint engine. */
 export function hermiteBasis(): number[][] {
-  hermiteBasisCache ??= basisMatrix(CONSTRAINTS.hermite);
+  hermiteBasisCache ??= familyBasis(CONSTRAINTS.hermite);
   return hermiteBasisCache.map((r) => r.slice());
 }
 
 /** Shared, never-mutated copy for the families that build Hermite-form segments. */
 export function sharedHermiteBasis(): readonly (readonly number[])[] {
-  hermiteBasisCache ??= basisMatrix(CONSTRAINTS.hermite);
+  hermiteBasisCache ??= familyBasis(CONSTRAINTS.hermite);
   return hermiteBasisCache;
 }
 

@@ -7,7 +7,7 @@
  * The propagation amplifies rounding by about 2 + √3 per segment.
  */
 import type { Point } from "../types.js";
-import { CONSTRAINTS, basisMatrix } from "../constraints.js";
+import { CONSTRAINTS, familyBasis } from "../constraints.js";
 import { PolyCurve, type PieceSpec } from "../polynomial.js";
 import { points as checkPoints, vector } from "../validate.js";
 
@@ -15,7 +15,7 @@ let naturalBasisCache: number[][] | null = null;
 
 /** The §5.1 basis matrix, derived once by the constraint engine. */
 export function naturalBasis(): number[][] {
-  naturalBasisCache ??= basisMatrix(CONSTRAINTS.natural);
+  naturalBasisCache ??= familyBasis(CONSTRAINTS.natural);
   return naturalBasisCache.map((r) => r.slice());
 }
 
@@ -42,7 +42,7 @@ export function naturalChain(points: readonly Point[], options: NaturalChainOpti
 }
 
 function build(inputs: readonly (readonly number[])[], N: number): PolyCurve {
-  naturalBasisCache ??= basisMatrix(CONSTRAINTS.natural);
+  naturalBasisCache ??= familyBasis(CONSTRAINTS.natural);
   const basis = naturalBasisCache;
   const dim = inputs[0]!.length;
   let p = inputs[0]!.slice();

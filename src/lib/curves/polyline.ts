@@ -3,7 +3,7 @@
  * local control, and the endpoint-and-midpoint dependency scheme, without it.
  */
 import type { Point } from "../types.js";
-import { CONSTRAINTS, basisMatrix } from "../constraints.js";
+import { CONSTRAINTS, familyBasis } from "../constraints.js";
 import { PolyCurve, type PieceSpec } from "../polynomial.js";
 import { points as checkPoints } from "../validate.js";
 
@@ -16,7 +16,7 @@ let midpointBasisCache: number[][] | null = null;
  */
 export function polyline(points: readonly Point[]): PolyCurve {
   const pts = checkPoints(points, "points", 2, "a polyline");
-  lineBasisCache ??= basisMatrix(CONSTRAINTS.line);
+  lineBasisCache ??= familyBasis(CONSTRAINTS.line);
   const basis = lineBasisCache;
   const pieces: PieceSpec[] = [];
   for (let k = 0; k + 1 < pts.length; k++) {
@@ -37,7 +37,7 @@ export function midpointChain(points: readonly Point[]): PolyCurve {
 }
 
 function buildMidpoint(pts: readonly (readonly number[])[]): PolyCurve {
-  midpointBasisCache ??= basisMatrix([{ u: 0 }, { u: 0.5 }]);
+  midpointBasisCache ??= familyBasis([{ u: 0 }, { u: 0.5 }]);
   const basis = midpointBasisCache;
   const pieces: PieceSpec[] = [];
   let start = pts[0]!.slice();
