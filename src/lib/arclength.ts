@@ -1,24 +1,21 @@
 /**
  * Arc length (tutorial §1.1). The tutorial's Equation 1 writes s = ∫|f′(v)|² dv; the square
  * is a slip: arc length is the integral of the speed, s = ∫₀ᵘ |f′(v)| dv (∫|f′|² is an energy,
- * and equals s² only at constant speed). This file integrates |f′|: planar segments of degree
- * ≤ 3, the common case, by Gauss–Legendre rules whose order follows from where the speed is
- * singular (speed-planar.ts); all others by adaptive Gauss–Kronrod between the critical
- * points of |f′|² (speed-general.ts). Lengths are memoized per curve value.
+ * and equals s² only at constant speed). This file walks and inverts the per-segment lengths
+ * of lengths.ts (adaptive Gauss–Legendre, cut at cusps), which are memoized per curve value.
  */
 import type { Curve } from "./types.js";
 import { PolyCurve, toPolyCurve } from "./polynomial.js";
-import { GeneralSpeeds, type SegmentSpeeds } from "./speed-general.js";
-import { PlanarSpeeds, isPlanarCubic } from "./speed-planar.js";
+import { SegmentLengths } from "./lengths.js";
 import { finite, integer } from "./validate.js";
 
-const tables = new WeakMap<PolyCurve, SegmentSpeeds>();
+const tables = new WeakMap<PolyCurve, SegmentLengths>();
 
-/** The speeds and cumulative lengths of a curve, built on first use. */
-function table(c: PolyCurve): SegmentSpeeds {
+/** The segment lengths of a curve, computed on first use. */
+function table(c: PolyCurve): SegmentLengths {
   let t = tables.get(c);
   if (!t) {
-    t = isPlanarCubic(c) ? new PlanarSpeeds(c) : new GeneralSpeeds(c);
+    t = new SegmentLengths(c);
     tables.set(c, t);
   }
   return t;
