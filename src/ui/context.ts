@@ -22,6 +22,8 @@ export interface LabContext {
   readonly ui: UiState;
   readonly palette: () => Palette;
   readonly readonly: boolean;
+  /** Inside a page of someone else's (the element, the iframe page): compact chrome. */
+  readonly embedded: boolean;
   /** The element that carries the theme and the app's class. */
   readonly root: HTMLElement;
   /** Schedules a frame (coalesced with requestAnimationFrame). */

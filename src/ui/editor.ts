@@ -9,6 +9,7 @@
  */
 import { arcLength, sample } from "../lib/index.js";
 import type { PolyCurve } from "../lib/polynomial.js";
+import { isClosed } from "../state/closed.js";
 import { movePoints, select, setView } from "../state/actions.js";
 import { insertAt, projectOnEdge, type InsertTarget } from "../state/insert.js";
 import type { CurveState, Scene, Vec } from "../state/scene.js";
@@ -34,22 +35,6 @@ type Gesture =
   | { kind: "pinch"; d0: number; mid: Vec; view: Scene["view"] };
 
 let dragCount = 0;
-
-/** Whether a curve closes on itself (its polygon is drawn closed, its seam gets a continuity label). */
-export function isClosed(c: CurveState): boolean {
-  switch (c.family) {
-    case "cardinal":
-    case "catmullRom":
-    case "kochanekBartels":
-      return c.ends === "closed";
-    case "bspline":
-      return c.bsplineEnds === "closed";
-    case "naturalSpline":
-      return c.naturalEnds === "closed";
-    default:
-      return false;
-  }
-}
 
 const samePoints = (a: readonly Vec[], b: readonly Vec[]) => a.length === b.length && a.every((p, i) => p[0] === b[i]![0] && p[1] === b[i]![1]);
 

@@ -11,6 +11,7 @@ import { fitView, setView } from "../state/actions.js";
 import { findPreset } from "../state/presets.js";
 import { makeCurveState, makeScene, PANELS, type PanelId, type Scene, type Vec } from "../state/scene.js";
 import type { Palette } from "../render/palette.js";
+import type { Viewport } from "../render/viewport.js";
 import { BlendingPanel } from "./blending-panel.js";
 import type { LabContext, UiState } from "./context.js";
 import { CurvePanel } from "./curve-panel.js";
@@ -20,10 +21,11 @@ import { curveHandles } from "./handles.js";
 import { KnotLine } from "./knot-line.js";
 import { LabPanel } from "./lab-panel.js";
 import { MatrixPanel } from "./matrix-panel.js";
+import { Messages, type LabMessage } from "./messages.js";
 import { Notes } from "./notes.js";
 import { ParamBar } from "./param-bar.js";
 import { Store } from "./store.js";
-import { initTheme, readPalette } from "./theme.js";
+import { initTheme, readPalette, type ThemeChoice } from "./theme.js";
 import { Toolbar } from "./toolbar.js";
 import css from "./styles.css?inline";
 
@@ -36,6 +38,19 @@ export interface LabOptions {
   readonly readonly?: boolean;
   /** Called after each frame in which the scene changed. */
   readonly onChange?: (scene: Scene) => void;
+  /**
+   * Inside another page (the element, the iframe page): no brand and no scenes menu, the
+   * display options folded, a layout that follows the size of its box, not of the window.
+   */
+  readonly embedded?: boolean;
+  /** Show the selected curve's settings panel (default true). */
+  readonly settings?: boolean;
+  /** A theme to show instead of the user's remembered choice; nothing is stored. */
+  readonly theme?: ThemeChoice;
+  /** Extra controls for the toolbar, before the undo buttons. */
+  readonly actions?: readonly Node[];
+  /** Frame the scene once the layout has settled, instead of keeping its view. */
+  readonly fit?: boolean;
 }
 
 export interface LabHandle {
@@ -44,6 +59,18 @@ export interface LabHandle {
   setScene(scene: Scene, options?: { undoable?: boolean }): void;
   undo(): void;
   redo(): void;
+  /** The lab's outer element (it carries the theme). */
+  readonly element: HTMLElement;
+  /** The main canvas's mapping from world units to CSS pixels, once it has a size. */
+  viewport(): Viewport | null;
+  /** The colours of the theme shown now. */
+  palette(): Palette;
+  /** The main canvas (its backing store is at device pixel ratio). */
+  readonly canvas: HTMLCanvasElement;
+  /** Shows a banner above the canvas; the function it returns removes it. */
+  notify(message: LabMessage): () => void;
+  /** Forces a theme ("auto" follows the system); only for labs mounted with `theme`. */
+  setTheme(theme: ThemeChoice): void;
   destroy(): void;
 }
 
@@ -56,23 +83,36 @@ export function defaultScene(): Scene {
 }
 
 let sheet: CSSStyleSheet | null = null;
-function adoptStyles(root: HTMLElement | ShadowRoot): () => void {
-  sheet ??= (() => {
+/** The lab's stylesheet, made once per page and shared by every lab on it. */
+export function labStyleSheet(): CSSStyleSheet {
+  return (sheet ??= (() => {
     const s = new CSSStyleSheet();
     s.replaceSync(css);
     return s;
-  })();
-  const target: DocumentOrShadowRoot = root instanceof ShadowRoot ? root : root.ownerDocument;
-  if (!target.adoptedStyleSheets.includes(sheet)) target.adoptedStyleSheets = [...target.adoptedStyleSheets, sheet];
-  const s = sheet;
+  })());
+}
+
+/**
+ * Adopts the stylesheet where the lab lives: its shadow root when `root` is one or sits in
+ * one (the element mounts into a box inside its shadow root), else the document.
+ */
+function adoptStyles(root: HTMLElement | ShadowRoot): () => void {
+  const s = labStyleSheet();
+  const node = root instanceof ShadowRoot ? root : root.getRootNode();
+  const shadow = node instanceof ShadowRoot ? node : null;
+  const target: DocumentOrShadowRoot = shadow ?? (root as HTMLElement).ownerDocument;
+  const added = !target.adoptedStyleSheets.includes(s);
+  if (added) target.adoptedStyleSheets = [...target.adoptedStyleSheets, s];
   return () => {
-    if (root instanceof ShadowRoot) root.adoptedStyleSheets = root.adoptedStyleSheets.filter((x) => x !== s);
+    if (shadow && added) shadow.adoptedStyleSheets = shadow.adoptedStyleSheets.filter((x) => x !== s);
   };
 }
 
 export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {}): LabHandle {
   const unadopt = adoptStyles(root);
-  const app = h("div", { class: "cl-app" });
+  const embedded = options.embedded ?? false;
+  const app = h("div", { class: embedded ? "cl-app cl-embedded" : "cl-app" });
+  const messages = new Messages();
   const live = h("div", { class: "cl-sr", role: "status", "aria-live": "polite" });
   const store = new Store(options.scene ?? defaultScene());
   const allowed = new Set<PanelId>(options.panels ?? PANELS);
@@ -85,7 +125,7 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
   let pendingFocus: string | null = null;
   // Fitting waits until the layout has settled (panels and notes change the canvas's size in
   // the frames after a scene is loaded): a countdown of frames, then a fit.
-  let fitIn = options.scene ? 0 : 3;
+  let fitIn = options.scene && !options.fit ? 0 : 3;
 
   const invalidate = () => {
     if (!raf) raf = requestAnimationFrame(frame);
@@ -95,6 +135,7 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
     ui,
     root: app,
     readonly: options.readonly ?? false,
+    embedded,
     palette: () => (palette ??= readPalette(app)),
     invalidate,
     setUi(patch) {
@@ -135,8 +176,8 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
     palette = null;
     blending.repaint();
     invalidate();
-  });
-  const toolbar = new Toolbar(ctx, () => theme.toggle(), () => theme.current());
+  }, options.theme);
+  const toolbar = new Toolbar(ctx, () => theme.toggle(), () => theme.current(), options.actions);
   const notes = new Notes();
   const editor = new Editor(ctx, "main");
   const compare = new Editor(ctx, "compare");
@@ -170,8 +211,10 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
 
   const views = h("div", { class: "cl-views" }, editor.el, compare.el);
   const stage = h("section", { class: "cl-stage", "aria-label": "Canvas" }, views, knots.el, param.el);
-  const side = h("div", { class: "cl-side" }, toggles, curvePanel.el, lab.el, blending.el, matrix.el);
-  app.append(toolbar.el, notes.el, h("div", { class: "cl-body" }, stage, side), live);
+  const showSettings = options.settings ?? true;
+  const side = h("div", { class: "cl-side" }, allowed.size > 1 ? toggles : null, showSettings ? curvePanel.el : null, lab.el, blending.el, matrix.el);
+  const body = h("div", { class: "cl-body" }, stage, side);
+  app.append(toolbar.el, messages.el, notes.el, body, live);
   root.appendChild(app);
 
   /**
@@ -226,12 +269,17 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
       }],
       ["knots", () => knots.update(scene)],
       ["param", () => param.update(scene)],
-      ["curve", () => curvePanel.update(scene)],
+      ["curve", () => {
+        if (showSettings) curvePanel.update(scene);
+      }],
       ["lab", () => lab.update(scene, showLab)],
       ["blending", () => blending.update(scene, allowed.has("blending") && scene.panels.includes("blending"))],
       ["matrix", () => matrix.update(scene, allowed.has("matrix") && scene.panels.includes("matrix"))],
       ["toggles", () => {
         for (const [p, b] of panelToggles) b.setAttribute("aria-pressed", String(p === "lab" ? showLab : scene.panels.includes(p)));
+        // With nothing beside the canvas, the canvas takes the whole width.
+        const empty = !showSettings && !showLab && !(allowed.size > 1) && ![...allowed].some((p) => scene.panels.includes(p));
+        body.classList.toggle("is-single", empty);
       }],
     ];
     for (const [name, run] of parts) {
@@ -295,6 +343,12 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
     },
     undo: () => store.undo(),
     redo: () => store.redo(),
+    element: app,
+    canvas: editor.canvas,
+    viewport: () => (editor.sized ? editor.viewport() : null),
+    palette: () => ctx.palette(),
+    notify: (m) => messages.show(m),
+    setTheme: (t) => theme.set(t),
     destroy() {
       if (raf) cancelAnimationFrame(raf);
       param.stop();

@@ -44,24 +44,35 @@ export function readPalette(el: Element): Palette {
 }
 
 export type ThemeName = "light" | "dark";
+/** A theme to force: light, dark, or "auto" for the system's scheme. */
+export type ThemeChoice = ThemeName | "auto";
 
 export interface ThemeControl {
   /** The theme shown now. */
   current(): ThemeName;
-  /** Switches to the other theme and remembers the choice. */
+  /** Switches to the other theme (and remembers the choice, unless the theme was given). */
   toggle(): ThemeName;
+  /** Shows the given theme without remembering it ("auto": follow the system). */
+  set(choice: ThemeChoice): void;
   destroy(): void;
 }
 
-/** Applies a remembered choice to `root` and reports changes (toggle, or the system's scheme). */
-export function initTheme(root: HTMLElement, onChange: () => void): ThemeControl {
+/**
+ * Applies a theme to `root` and reports changes (toggle, or the system's scheme). Without
+ * `given`, the user's remembered choice is used and a toggle is remembered (the app); with
+ * it, that theme is shown and nothing is stored (an embed follows its page, not the app).
+ */
+export function initTheme(root: HTMLElement, onChange: () => void, given?: ThemeChoice): ThemeControl {
   const media = typeof matchMedia === "function" ? matchMedia("(prefers-color-scheme: dark)") : null;
+  const remember = given === undefined;
   let saved: string | null = null;
-  try {
-    saved = localStorage.getItem(KEY);
-  } catch {
-    saved = null;
-  }
+  if (remember) {
+    try {
+      saved = localStorage.getItem(KEY);
+    } catch {
+      saved = null;
+    }
+  } else saved = given;
   if (saved === "light" || saved === "dark") root.dataset.theme = saved;
   const current = (): ThemeName => (root.dataset.theme as ThemeName | undefined) ?? (media?.matches ? "dark" : "light");
   const listener = () => {
@@ -73,13 +84,21 @@ export function initTheme(root: HTMLElement, onChange: () => void): ThemeControl
     toggle() {
       const next: ThemeName = current() === "dark" ? "light" : "dark";
       root.dataset.theme = next;
-      try {
-        localStorage.setItem(KEY, next);
-      } catch {
-        /* storage may be unavailable (private mode, sandboxed frame): the choice lasts for this page */
+      if (remember) {
+        try {
+          localStorage.setItem(KEY, next);
+        } catch {
+          /* storage may be unavailable (private mode, sandboxed frame): the choice lasts for this page */
+        }
       }
       onChange();
       return next;
+    },
+    set(choice) {
+      const before = current();
+      if (choice === "auto") delete root.dataset.theme;
+      else root.dataset.theme = choice;
+      if (current() !== before) onChange();
     },
     destroy() {
       media?.removeEventListener("change", listener);

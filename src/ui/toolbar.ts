@@ -20,7 +20,12 @@ export class Toolbar {
   readonly #theme: HTMLButtonElement;
   #sig = "";
 
-  constructor(app: LabContext, onTheme: () => void, themeName: () => string) {
+  /**
+   * `actions` are extra controls placed before the undo buttons (the app's share and file
+   * buttons, an embed's "Open in full app" link). An embedded lab has no brand and no scenes
+   * menu: the page around it chose the scene.
+   */
+  constructor(app: LabContext, onTheme: () => void, themeName: () => string, actions: readonly Node[] = []) {
     this.#app = app;
     this.menu = new PresetsMenu(app);
     const store = app.store;
@@ -33,9 +38,10 @@ export class Toolbar {
     this.el = h(
       "header",
       { class: "cl-bar" },
-      h("span", { class: "cl-brand" }, "curvelab"),
-      this.menu.el,
+      app.embedded ? null : h("span", { class: "cl-brand" }, "curvelab"),
+      app.embedded ? null : this.menu.el,
       h("div", { class: "cl-bar-curves" }, this.#chips, app.readonly ? null : this.#add),
+      actions.length ? h("div", { class: "cl-bar-actions" }, ...actions) : null,
       h("div", { class: "cl-bar-end" }, app.readonly ? null : this.#undo, app.readonly ? null : this.#redo, reset, this.#theme),
     );
     this.#themeName = themeName;
