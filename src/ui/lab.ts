@@ -178,7 +178,7 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
     invalidate();
   }, options.theme);
   const toolbar = new Toolbar(ctx, () => theme.toggle(), () => theme.current(), options.actions);
-  const notes = new Notes();
+  const notes = new Notes(embedded);
   const editor = new Editor(ctx, "main");
   const compare = new Editor(ctx, "compare");
   const knots = new KnotLine(ctx);

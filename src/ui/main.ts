@@ -1,5 +1,5 @@
-/** The app page: the curve lab, full window. */
-import { mountLab } from "./lab.js";
+/** The app page: the curve lab, full window, its scene in the link and in the browser. */
+import { startApp } from "./app.js";
 import pageCss from "./page.css?inline";
 
 const sheet = new CSSStyleSheet();
@@ -7,4 +7,4 @@ sheet.replaceSync(pageCss);
 document.adoptedStyleSheets = [...document.adoptedStyleSheets, sheet];
 
 const root = document.getElementById("app");
-if (root) mountLab(root);
+if (root) startApp(root);

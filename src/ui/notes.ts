@@ -1,7 +1,11 @@
-/** The preset's notes above the canvas: its title, the tutorial section, and what to notice. */
+/**
+ * The preset's notes above the canvas: its title, the tutorial section, and what to notice.
+ * Embedded (`folded`), the text waits behind a "What to notice" button, since the page
+ * around the embed has its own words and the canvas needs the height.
+ */
 import { findPreset } from "../state/presets.js";
 import type { Scene } from "../state/scene.js";
-import { h, setText } from "./dom.js";
+import { h, nextId, setText } from "./dom.js";
 
 export class Notes {
   readonly el: HTMLElement;
@@ -12,13 +16,24 @@ export class Notes {
   #hiddenFor: string | null = null;
   #shown: string | null = null;
 
-  constructor() {
+  constructor(folded = false) {
     this.#title = h("h2", { class: "cl-notes-title" });
     this.#section = h("span", { class: "cl-badge" });
     this.#group = h("span", { class: "cl-badge cl-badge-quiet" });
     this.#text = h("p", { class: "cl-notes-text" });
     const close = h("button", { type: "button", class: "cl-btn cl-btn-icon cl-notes-close", "aria-label": "Hide notes", onclick: () => this.#hide() }, "×");
-    this.el = h("aside", { class: "cl-notes", "aria-label": "About this scene" }, h("div", { class: "cl-notes-head" }, this.#title, this.#section, this.#group, close), this.#text);
+    let more: HTMLButtonElement | null = null;
+    if (folded) {
+      const tid = nextId("cl-notes");
+      this.#text.id = tid;
+      this.#text.hidden = true;
+      more = h("button", { type: "button", class: "cl-btn cl-btn-small cl-btn-quiet", "aria-expanded": "false", "aria-controls": tid }, "What to notice");
+      more.addEventListener("click", () => {
+        this.#text.hidden = !this.#text.hidden;
+        more!.setAttribute("aria-expanded", String(!this.#text.hidden));
+      });
+    }
+    this.el = h("aside", { class: `cl-notes${folded ? " is-folded" : ""}`, "aria-label": "About this scene" }, h("div", { class: "cl-notes-head" }, this.#title, this.#section, this.#group, more, close), this.#text);
     this.el.hidden = true;
   }
 

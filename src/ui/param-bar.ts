@@ -48,12 +48,14 @@ export class ParamBar {
     const opts: [string, string][] = [["", "No comparison"], ...FAMILIES.filter((f) => f !== "constraints").map((f) => [f, FAMILY_LABELS[f]] as [string, string])];
     this.#compare = choice("Compare with", opts, store.scene.compare ?? "", (v) => store.replace({ ...store.scene, compare: (v || null) as Family | null }));
     const show = h("div", { class: "cl-show", role: "group", "aria-label": "Show" }, ...toggles, this.#compare.el);
+    // Embedded, the overlays fold into the slider's row: the scene chose them, and the page
+    // gives the lab little height.
+    const fold = app.embedded ? h("details", { class: "cl-show-fold" }, h("summary", { class: "cl-btn cl-btn-small" }, "Display"), show) : null;
     this.el = h(
       "div",
       { class: "cl-parambar" },
-      h("div", { class: "cl-t-row" }, this.#play, h("label", { for: id, class: "cl-label" }, "Parameter t"), this.#slider, this.#readout),
-      // Embedded, the overlays fold away: the scene chose them, and the page has little room.
-      app.embedded ? h("details", { class: "cl-show-fold" }, h("summary", { class: "cl-label" }, "Display options"), show) : show,
+      h("div", { class: "cl-t-row" }, this.#play, h("label", { for: id, class: "cl-label" }, "Parameter t"), this.#slider, this.#readout, fold),
+      fold ? null : show,
     );
   }
 

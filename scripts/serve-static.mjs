@@ -1,0 +1,71 @@
+// A tiny static file server for tests and for trying the built site:
+//   node scripts/serve-static.mjs dist/site 8080 [--csp]
+// With --csp every response carries `Content-Security-Policy: default-src 'self'`, the
+// policy course sites set, so the built app, the embeds and the iframe page can be checked
+// under it. Only files inside the folder are served; folders serve their index.html.
+import { createReadStream, statSync } from "node:fs";
+import { createServer } from "node:http";
+import { extname, join, normalize, resolve, sep } from "node:path";
+import { fileURLToPath } from "node:url";
+
+export const STRICT_CSP = "default-src 'self'";
+
+const TYPES = {
+  ".html": "text/html; charset=utf-8",
+  ".js": "text/javascript; charset=utf-8",
+  ".mjs": "text/javascript; charset=utf-8",
+  ".css": "text/css; charset=utf-8",
+  ".json": "application/json; charset=utf-8",
+  ".svg": "image/svg+xml",
+  ".png": "image/png",
+  ".ts": "text/plain; charset=utf-8",
+  ".map": "application/json; charset=utf-8",
+};
+
+/**
+ * Serves `dir` on `port` (0: any free port). Resolves to { url, close }, url ending in "/".
+ * @param {string} dir
+ * @param {{ port?: number, csp?: string | null, host?: string }} [options]
+ */
+export function serveStatic(dir, options = {}) {
+  const root = resolve(dir);
+  const { port = 0, csp = null, host = "127.0.0.1" } = options;
+  const server = createServer((req, res) => {
+    const headers = { "cache-control": "no-store", ...(csp ? { "content-security-policy": csp } : {}) };
+    let path;
+    try {
+      path = decodeURIComponent(new URL(req.url ?? "/", "http://x").pathname);
+    } catch {
+      res.writeHead(400, headers).end("bad request");
+      return;
+    }
+    let file = normalize(join(root, path));
+    if (file !== root && !file.startsWith(root + sep)) {
+      res.writeHead(403, headers).end("forbidden");
+      return;
+    }
+    try {
+      if (statSync(file).isDirectory()) file = join(file, "index.html");
+      const st = statSync(file);
+      res.writeHead(200, { ...headers, "content-type": TYPES[extname(file)] ?? "application/octet-stream", "content-length": st.size });
+      if (req.method === "HEAD") res.end();
+      else createReadStream(file).pipe(res);
+    } catch {
+      res.writeHead(404, { ...headers, "content-type": "text/plain" }).end("not found");
+    }
+  });
+  return new Promise((ok, fail) => {
+    server.once("error", fail);
+    server.listen(port, host, () => {
+      const a = server.address();
+      const p = typeof a === "object" && a ? a.port : port;
+      ok({ url: `http://${host}:${p}/`, close: () => new Promise((done) => server.close(() => done())) });
+    });
+  });
+}
+
+if (process.argv[1] && resolve(process.argv[1]) === fileURLToPath(import.meta.url)) {
+  const [dir = "dist/site", port = "8080", ...flags] = process.argv.slice(2);
+  const s = await serveStatic(dir, { port: Number(port), csp: flags.includes("--csp") ? STRICT_CSP : null });
+  console.log(`serving ${dir} at ${s.url}${flags.includes("--csp") ? ` with Content-Security-Policy: ${STRICT_CSP}` : ""}`);
+}

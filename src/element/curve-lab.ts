@@ -1,0 +1,350 @@
+/**
+ * `<curve-lab>`: the curve lab inside a lecture page. This module only defines the class
+ * (no customElements.define, no work at import), so it can be imported anywhere, even in
+ * Node; ./define.ts registers it.
+ *
+ *   <curve-lab preset="fig6-tensions" panels="blending matrix" height="420px" readonly>
+ *     Figure 6: cardinal splines under several tensions.
+ *   </curve-lab>
+ *
+ * Until it runs, the element shows a placeholder of its own size: its light-DOM content (what
+ * the lecturer wrote, also what readers without JavaScript see) or, when there is none, the
+ * scene's title. It starts only when it comes near the viewport, so a page of many embeds
+ * costs only what is on screen. Styles live in its shadow root (constructable stylesheets, no
+ * inline styles or scripts), so page styles do not leak in or out and a strict
+ * Content-Security-Policy is no obstacle. A bad `state` shows the decoder's message inside
+ * the element and touches nothing else on the page.
+ */
+import { decodeState, encodeState } from "../state/codec.js";
+import { findPreset } from "../state/presets.js";
+import { PANELS, type PanelId, type Scene } from "../state/scene.js";
+import { sceneTitle } from "../ui/embed-code.js";
+import { mountLab, type LabHandle } from "../ui/lab.js";
+import type { ThemeChoice } from "../ui/theme.js";
+import css from "./curve-lab.css?inline";
+
+/** The attributes the element reads. */
+export const CURVE_LAB_ATTRIBUTES = ["state", "preset", "panels", "readonly", "height", "theme", "app-url"] as const;
+
+/** Height used when the `height` attribute is missing or not a CSS length. */
+export const DEFAULT_HEIGHT = "480px";
+
+/** Quiet time after the last change before a `change` event carries the new state. */
+export const CHANGE_DELAY_MS = 150;
+
+/** The `panels` token for the selected curve's settings panel, beside the ids of PANELS. */
+export const SETTINGS_PANEL = "settings";
+
+/** What an element would show: a scene (null: the default scene), or why it cannot. */
+export type Resolved = { ok: true; scene: Scene | null; warnings: readonly string[]; fit: boolean } | { ok: false; error: string };
+
+/**
+ * The scene of an element's attributes: `state` first (the same text as the app's URL
+ * hash), else `preset` (an id from the Tutorial scenes menu), else the default scene. Pure.
+ */
+export function resolveScene(state: string | null, preset: string | null): Resolved {
+  if (state !== null && state.trim() !== "") {
+    const r = decodeState(state);
+    return r.ok ? { ok: true, scene: r.scene, warnings: r.warnings, fit: false } : { ok: false, error: r.error };
+  }
+  if (preset !== null && preset.trim() !== "") {
+    const p = findPreset(preset.trim());
+    // A preset's view was chosen for the app's canvas: frame it for this one.
+    return p ? { ok: true, scene: p.scene(), warnings: [], fit: true } : { ok: false, error: `There is no tutorial scene called “${preset.trim().slice(0, 64)}”.` };
+  }
+  return { ok: true, scene: null, warnings: [], fit: true };
+}
+
+/** The `panels` attribute: which panels to show, or null (attribute missing: all of them). */
+export function parsePanels(value: string | null): { panels: PanelId[]; settings: boolean } | null {
+  if (value === null) return null;
+  const words = value.toLowerCase().split(/[\s,]+/).filter(Boolean);
+  return { panels: PANELS.filter((p) => words.includes(p)), settings: words.includes(SETTINGS_PANEL) };
+}
+
+function parseTheme(value: string | null): ThemeChoice {
+  return value === "light" || value === "dark" ? value : "auto";
+}
+
+/** A boolean attribute that also accepts an explicit "false". */
+function flag(value: string | null): boolean {
+  return value !== null && value.toLowerCase() !== "false";
+}
+
+/** A bare number is taken as pixels; anything else must be a CSS length the browser accepts. */
+function cssHeight(value: string | null): string {
+  const v = (value ?? "").trim();
+  if (/^\d+(\.\d+)?$/.test(v)) return `${v}px`;
+  if (v && typeof CSS !== "undefined" && CSS.supports("height", v)) return v;
+  return DEFAULT_HEIGHT;
+}
+
+// In Node (a server rendering pages, a test importing the package) there is no HTMLElement;
+// the class must still be importable there.
+const Base = (typeof HTMLElement === "undefined" ? class {} : HTMLElement) as typeof HTMLElement;
+
+let sheet: CSSStyleSheet | null = null;
+let observer: IntersectionObserver | null = null;
+const waiting = new WeakMap<Element, () => void>();
+
+/** One observer for every element of the page, made when the first one connects. */
+function watch(el: Element, start: () => void): void {
+  if (typeof IntersectionObserver === "undefined") {
+    requestAnimationFrame(start);
+    return;
+  }
+  observer ??= new IntersectionObserver(
+    (entries) => {
+      for (const e of entries) {
+        if (!e.isIntersecting) continue;
+        const run = waiting.get(e.target);
+        observer!.unobserve(e.target);
+        waiting.delete(e.target);
+        run?.();
+      }
+    },
+    // A little ahead of the scroll, so an embed is drawn by the time it is seen.
+    { rootMargin: "200px 0px" },
+  );
+  waiting.set(el, start);
+  observer.observe(el);
+}
+
+function unwatch(el: Element): void {
+  waiting.delete(el);
+  observer?.unobserve(el);
+}
+
+export class CurveLabElement extends Base {
+  static readonly observedAttributes: readonly string[] = CURVE_LAB_ATTRIBUTES;
+
+  /**
+   * Where "Open in full app" points when the element has no `app-url` attribute: the app's
+   * page (the state is added as its hash). Null hides the link. The script served with the
+   * curvelab site sets it to that site's app; in a bundle, set it once for the page.
+   */
+  static appUrl: string | null = null;
+
+  readonly #root: ShadowRoot;
+  readonly #frame: HTMLDivElement;
+  #lab: LabHandle | null = null;
+  #link: HTMLAnchorElement | null = null;
+  /** The scene on screen, kept across a disconnect so that a moved element keeps its work. */
+  #scene: Scene | null = null;
+  /** The last state announced (or the first one shown): a change event fires only for news. */
+  #emitted: string | null = null;
+  #timer = 0;
+  #phase: "idle" | "waiting" | "running" = "idle";
+  /**
+   * Whether the reader has touched the lab. Until then changes are the lab settling in (a
+   * preset framed for this box), not news: no change event.
+   */
+  #touched = false;
+
+  constructor() {
+    super();
+    this.#root = this.attachShadow({ mode: "open" });
+    sheet ??= (() => {
+      const s = new CSSStyleSheet();
+      s.replaceSync(css);
+      return s;
+    })();
+    this.#root.adoptedStyleSheets = [sheet];
+    this.#frame = document.createElement("div");
+    this.#frame.className = "ce-frame";
+    this.#frame.setAttribute("part", "frame");
+    this.#root.append(this.#frame);
+    const touch = () => (this.#touched = true);
+    for (const type of ["pointerdown", "keydown", "wheel", "input"]) this.#frame.addEventListener(type, touch, { passive: true });
+  }
+
+  /** The scene shown now as a state string (the `state` attribute until the element has started). */
+  get state(): string {
+    if (this.#scene) return encodeState(this.#scene);
+    return this.getAttribute("state") ?? "";
+  }
+  set state(value: string) {
+    this.setAttribute("state", value);
+  }
+
+  /** Whether the lab is running (it has come into view and drawn). */
+  get started(): boolean {
+    return this.#phase === "running" && this.#lab !== null;
+  }
+
+  connectedCallback(): void {
+    this.#frame.style.height = cssHeight(this.getAttribute("height"));
+    if (this.#phase !== "idle") return;
+    this.#placeholder();
+    this.#phase = "waiting";
+    watch(this, () => this.#start());
+  }
+
+  disconnectedCallback(): void {
+    unwatch(this);
+    this.#flush();
+    this.#stop();
+    this.#phase = "idle";
+  }
+
+  attributeChangedCallback(name: string, old: string | null, value: string | null): void {
+    if (old === value) return;
+    switch (name) {
+      case "height":
+        this.#frame.style.height = cssHeight(value);
+        return;
+      case "theme":
+        this.#lab?.setTheme(parseTheme(value));
+        return;
+      case "app-url":
+        this.#updateLink();
+        return;
+      case "state":
+        // The element's own news coming back (a page that stores it in the attribute) is not new.
+        if (value !== null && value === this.#emitted) return;
+        this.#scene = null;
+        break;
+      case "preset":
+        this.#scene = null;
+        break;
+    }
+    if (this.#phase === "running") this.#restart();
+    else if (this.#phase === "waiting") this.#placeholder();
+  }
+
+  #appUrl(): string | null {
+    const own = this.getAttribute("app-url");
+    const url = own ?? (this.constructor as typeof CurveLabElement).appUrl;
+    return url ? url.split("#")[0]! : null;
+  }
+
+  #updateLink(): void {
+    if (!this.#link) return;
+    const url = this.#appUrl();
+    this.#link.hidden = !url;
+    if (url) this.#link.href = `${url}#${this.#scene ? encodeState(this.#scene) : (this.#emitted ?? "")}`;
+  }
+
+  /** Before starting: the lecturer's fallback content, or the scene's title. */
+  #placeholder(): void {
+    const box = document.createElement("div");
+    box.className = "ce-placeholder";
+    box.setAttribute("part", "placeholder");
+    const hasOwn = (this.textContent ?? "").trim() !== "" || this.children.length > 0;
+    if (hasOwn) box.append(document.createElement("slot"));
+    else {
+      const r = resolveScene(this.getAttribute("state"), this.getAttribute("preset"));
+      const title = document.createElement("p");
+      title.className = "ce-title";
+      title.textContent = r.ok && r.scene ? sceneTitle(r.scene) : "Interactive curve";
+      box.append(title);
+    }
+    const hint = document.createElement("p");
+    hint.className = "ce-hint";
+    hint.textContent = "Interactive curve lab — it starts when it scrolls into view.";
+    box.append(hint);
+    this.#frame.replaceChildren(box);
+  }
+
+  #error(message: string): void {
+    const box = document.createElement("div");
+    box.className = "ce-error";
+    box.setAttribute("role", "alert");
+    box.setAttribute("part", "error");
+    const strong = document.createElement("strong");
+    strong.textContent = "This curve could not be shown.";
+    const text = document.createElement("p");
+    text.textContent = message;
+    box.append(strong, text, document.createElement("slot"));
+    this.#frame.replaceChildren(box);
+  }
+
+  #start(): void {
+    if (!this.isConnected || this.#phase === "running") return;
+    this.#phase = "running";
+    try {
+      this.#mount();
+    } catch (e) {
+      // Whatever happens here stays inside this element; the page's other embeds go on.
+      console.warn("curve-lab: could not start", e);
+      this.#error("The curve lab failed to start in this browser.");
+    }
+  }
+
+  #mount(): void {
+    let scene = this.#scene;
+    let warnings: readonly string[] = [];
+    let fit = false;
+    if (!scene) {
+      const r = resolveScene(this.getAttribute("state"), this.getAttribute("preset"));
+      if (!r.ok) {
+        this.#emitted = null;
+        this.#error(r.error);
+        return;
+      }
+      scene = r.scene;
+      warnings = r.warnings;
+      fit = r.fit;
+    }
+    const shown = parsePanels(this.getAttribute("panels"));
+    if (scene && shown) scene = { ...scene, panels: shown.panels };
+    this.#link = document.createElement("a");
+    this.#link.className = "cl-btn cl-btn-small cl-btn-link ce-open";
+    this.#link.target = "_blank";
+    this.#link.rel = "noopener";
+    this.#link.textContent = "Open in full app ↗";
+    this.#link.title = "Open this scene in the full curve lab, in a new tab";
+    const mount = document.createElement("div");
+    mount.className = "ce-lab";
+    this.#frame.replaceChildren(mount);
+    const lab = mountLab(mount, {
+      ...(scene ? { scene } : {}),
+      fit,
+      embedded: true,
+      readonly: flag(this.getAttribute("readonly")),
+      theme: parseTheme(this.getAttribute("theme")),
+      ...(shown ? { panels: shown.panels, settings: shown.settings } : {}),
+      actions: [this.#link],
+      onChange: (s) => this.#changed(s),
+    });
+    this.#lab = lab;
+    this.#scene = lab.getScene();
+    this.#emitted = encodeState(this.#scene);
+    this.#updateLink();
+    if (warnings.length) lab.notify({ kind: "warning", title: "Parts of this scene's state had to be changed:", details: warnings });
+  }
+
+  #changed(scene: Scene): void {
+    if (scene === this.#scene) return;
+    this.#scene = scene;
+    clearTimeout(this.#timer);
+    this.#timer = window.setTimeout(() => this.#flush(), CHANGE_DELAY_MS);
+  }
+
+  /** Announces the scene if it changed since the last announcement. */
+  #flush(): void {
+    clearTimeout(this.#timer);
+    this.#timer = 0;
+    if (!this.#scene) return;
+    const text = encodeState(this.#scene);
+    if (text === this.#emitted) return;
+    this.#emitted = text;
+    this.#updateLink();
+    if (!this.#touched) return;
+    this.dispatchEvent(new CustomEvent<string>("change", { detail: text, bubbles: true, composed: true }));
+  }
+
+  #stop(): void {
+    clearTimeout(this.#timer);
+    this.#lab?.destroy();
+    this.#lab = null;
+    this.#link = null;
+  }
+
+  #restart(): void {
+    this.#flush();
+    this.#stop();
+    this.#phase = "waiting";
+    this.#start();
+  }
+}
