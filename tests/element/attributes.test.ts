@@ -1,0 +1,56 @@
+import { describe, expect, it } from "vitest";
+import { encodeState, findPreset, makeCurveState as C, makeScene as S } from "../../src/state/index.js";
+
+describe("curvelab/element in Node", () => {
+  it("imports without a DOM: no side effects beyond registering where it can", async () => {
+    const mod = await import("../../src/element/define.js");
+    expect(typeof mod.CurveLabElement).toBe("function");
+    expect(mod.CurveLabElement.observedAttributes).toEqual(["state", "preset", "panels", "readonly", "height", "theme", "app-url"]);
+    // Without customElements the class comes back unregistered.
+    expect(mod.defineCurveLab("x-curve")).toBe(mod.CurveLabElement);
+  });
+});
+
+describe("resolveScene: the element's scene from its attributes", async () => {
+  const { resolveScene } = await import("../../src/element/curve-lab.js");
+  const scene = S([C("bezier", [[1, 1], [3, 5], [7, 5], [9, 1]])]);
+
+  it("state first: the same text as the app's hash, its view kept", () => {
+    const r = resolveScene(encodeState(scene), "fig6-tensions");
+    expect(r.ok && encodeState(r.scene!)).toBe(encodeState(scene));
+    expect(r.ok && r.fit).toBe(false);
+  });
+  it("then a preset, framed for the element", () => {
+    const r = resolveScene(null, " fig6-tensions ");
+    expect(r.ok && encodeState(r.scene!)).toBe(encodeState(findPreset("fig6-tensions")!.scene()));
+    expect(r.ok && r.fit).toBe(true);
+  });
+  it("then the default scene", () => {
+    expect(resolveScene(null, null)).toEqual({ ok: true, scene: null, warnings: [], fit: true });
+    expect(resolveScene("  ", "")).toEqual({ ok: true, scene: null, warnings: [], fit: true });
+  });
+  it("a bad state or an unknown preset is a message, never an exception", () => {
+    for (const bad of ["#javascript:alert(1)", "1.zz<b>", "2.abc", `1.${"x".repeat(600_000)}`]) {
+      const r = resolveScene(bad, null);
+      expect(r.ok).toBe(false);
+      expect(!r.ok && r.error.length).toBeGreaterThan(10);
+    }
+    const r = resolveScene(null, "no-such-figure");
+    expect(!r.ok && r.error).toMatch(/no tutorial scene called “no-such-figure”/);
+  });
+});
+
+describe("parsePanels", async () => {
+  const { parsePanels } = await import("../../src/element/curve-lab.js");
+  it.each([
+    [null, null],
+    ["", { panels: [], settings: false }],
+    ["blending", { panels: ["blending"], settings: false }],
+    ["matrix, blending", { panels: ["blending", "matrix"], settings: false }],
+    ["Lab  Settings\tmatrix", { panels: ["matrix", "lab"], settings: true }],
+    ["none", { panels: [], settings: false }],
+    ["blending bogus <script>", { panels: ["blending"], settings: false }],
+  ])("%j → %j", (value, want) => {
+    expect(parsePanels(value)).toEqual(want);
+  });
+});
