@@ -140,6 +140,8 @@ export class CurveLabElement extends Base {
    * preset framed for this box), not news: no change event.
    */
   #touched = false;
+  /** Whether a change since the last announcement came after the reader touched the lab. */
+  #news = false;
 
   constructor() {
     super();
@@ -317,6 +319,7 @@ export class CurveLabElement extends Base {
   #changed(scene: Scene): void {
     if (scene === this.#scene) return;
     this.#scene = scene;
+    if (this.#touched) this.#news = true;
     clearTimeout(this.#timer);
     this.#timer = window.setTimeout(() => this.#flush(), CHANGE_DELAY_MS);
   }
@@ -330,7 +333,8 @@ export class CurveLabElement extends Base {
     if (text === this.#emitted) return;
     this.#emitted = text;
     this.#updateLink();
-    if (!this.#touched) return;
+    if (!this.#news) return;
+    this.#news = false;
     this.dispatchEvent(new CustomEvent<string>("change", { detail: text, bubbles: true, composed: true }));
   }
 
