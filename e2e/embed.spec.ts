@@ -15,7 +15,7 @@ async function recordChanges(page: Page): Promise<void> {
     document.addEventListener("change", (e) => {
       const t = e.target as Element;
       if (t.localName !== "curve-lab") return;
-      w.__changes.push({ index: [...document.querySelectorAll("curve-lab")].indexOf(t), detail: (e as CustomEvent<string>).detail, composed: e.composed });
+      w.__changes.push({ index: [...document.querySelectorAll<Element>("curve-lab")].indexOf(t), detail: (e as CustomEvent<string>).detail, composed: e.composed });
     });
   });
 }
@@ -236,4 +236,32 @@ test("the 24-embed page: every embed in view starts, with no errors", async ({ b
   await expect.poll(() => page.locator("curve-lab .cl-app[data-ready=true]").count(), { timeout: 15_000 }).toBe(24);
   expect(errors).toEqual([]);
   await page.close();
+});
+
+test("the wheel scrolls the lecture page over an embed, and zooms once the reader works in it", async ({ page }) => {
+  await page.goto("/embed-demo.html");
+  const el = page.locator('curve-lab[preset="fig6-tensions"]');
+  await ready(el);
+  const canvas = el.locator(".cl-view-main canvas");
+  const zoom = async () => Number(await canvas.getAttribute("data-zoom"));
+  const z0 = await zoom();
+  const box = (await canvas.boundingBox())!;
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  const y0 = await page.evaluate(() => scrollY);
+  await page.mouse.wheel(0, 200);
+  await expect.poll(() => page.evaluate(() => scrollY)).toBeGreaterThan(y0);
+  expect(await zoom()).toBe(z0);
+  await expect(el.locator(".cl-wheel-hint")).toBeVisible();
+  // Ctrl + wheel (and a trackpad pinch) zooms.
+  const b2 = (await canvas.boundingBox())!;
+  await page.mouse.move(b2.x + b2.width / 2, b2.y + b2.height / 2);
+  await page.keyboard.down("Control");
+  await page.mouse.wheel(0, -100);
+  await page.keyboard.up("Control");
+  await expect.poll(zoom).toBeGreaterThan(z0);
+  // After a click on the canvas the plain wheel zooms too.
+  const z1 = await zoom();
+  await canvas.click({ position: { x: 8, y: 8 } });
+  await page.mouse.wheel(0, 100);
+  await expect.poll(zoom).toBeLessThan(z1);
 });

@@ -11,7 +11,7 @@ import { SceneStore, browserStorage } from "./autosave.js";
 import { h } from "./dom.js";
 import { sceneTitle } from "./embed-code.js";
 import { download, fileText, readSceneFile, sceneJson } from "./files.js";
-import { mountLab, type LabHandle } from "./lab.js";
+import { defaultScene, mountLab, type LabHandle } from "./lab.js";
 import { MenuButton } from "./menu-button.js";
 import { copyText, showCopyFallback, showEmbedDialog } from "./share-dialog.js";
 import { hashText, planStart, sameWork } from "./start.js";
@@ -35,7 +35,8 @@ function linkFor(text: string, loc: Location = location): string {
 
 export function startApp(root: HTMLElement): AppHandle {
   const saved = new SceneStore(browserStorage());
-  const plan = planStart(location.hash, saved.load());
+  const blank = defaultScene();
+  const plan = planStart(location.hash, saved.load(), blank);
   // Kept in memory too, in case the browser refuses to store it.
   let previous: Scene | null = plan.displaced;
   if (previous) saved.keepPrevious(previous);
@@ -211,8 +212,8 @@ export function startApp(root: HTMLElement): AppHandle {
       handle.notify({ kind: "error", id: "link", title: "The new link could not be opened.", text: `${r.error} Your scene is unchanged.` });
       return;
     }
-    if (sameWork(r.scene, cur) && r.warnings.length === 0) {
-      // Only the view or the panels differ: nothing of the user's is lost.
+    if ((sameWork(r.scene, cur) || sameWork(cur, blank)) && r.warnings.length === 0) {
+      // Only the view or the panels differ, or nothing was done yet: nothing of the user's is lost.
       handle.setScene(r.scene, { undoable: false });
       written = encodeState(r.scene);
       return;

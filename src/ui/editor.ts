@@ -90,6 +90,7 @@ export class Editor {
   }
 
   destroy(): void {
+    clearTimeout(this.#hintTimer);
     this.#resize.disconnect();
     this.#overlay?.destroy();
   }
@@ -568,6 +569,13 @@ export class Editor {
   }
 
   #wheel(e: WheelEvent): void {
+    // Embedded in a page, the wheel scrolls the page, as readers expect, until they work in
+    // the lab: it zooms once the canvas has focus (a click on it), or with Ctrl/⌘ (and
+    // trackpad pinches, which arrive with ctrlKey).
+    if (this.#app.embedded && !(e.ctrlKey || e.metaKey) && (this.canvas.getRootNode() as Document | ShadowRoot).activeElement !== this.canvas) {
+      this.#wheelHint();
+      return;
+    }
     e.preventDefault();
     this.#app.inputMark();
     const [sx, sy] = this.#local(e);
@@ -576,6 +584,22 @@ export class Editor {
     // Trackpad pinches arrive as wheel events with ctrlKey and small deltas.
     const k = Math.exp(-e.deltaY * (e.ctrlKey ? 0.01 : 0.0015) * (e.deltaMode === 1 ? 16 : 1));
     store.replace(setView(store.scene, zoomAt(vp, sx, sy, k)));
+  }
+
+  #hint: HTMLElement | null = null;
+  #hintTimer = 0;
+
+  /** "Hold Ctrl to zoom", for a moment over the canvas (once per wheel gesture). */
+  #wheelHint(): void {
+    if (!this.#hint) {
+      this.#hint = h("div", { class: "cl-wheel-hint", "aria-hidden": "true" }, "Click the canvas or hold Ctrl (⌘) to zoom with the wheel");
+      this.el.append(this.#hint);
+    }
+    this.#hint.hidden = false;
+    clearTimeout(this.#hintTimer);
+    this.#hintTimer = window.setTimeout(() => {
+      if (this.#hint) this.#hint.hidden = true;
+    }, 1200);
   }
 
   #key(e: KeyboardEvent): void {

@@ -33,7 +33,7 @@ export async function copyText(text: string, doc: Document = document): Promise<
 
 function codeBlock(label: string, text: () => string, onCopied: (what: string) => void): { el: HTMLElement; refresh(): void } {
   const id = nextId("cl-code");
-  const area = h("textarea", { id, class: "cl-code", readonly: true, rows: 4, spellcheck: "false" });
+  const area = h("textarea", { id, class: "cl-code", readonly: true, rows: label === "Element" ? 6 : 4, spellcheck: "false" });
   const note = h("span", { class: "cl-copied", role: "status" });
   const button = h("button", {
     type: "button",

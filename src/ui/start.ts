@@ -40,12 +40,16 @@ export function sameWork(a: Scene, b: Scene): boolean {
   return encodeState(strip(a)) === encodeState(strip(b));
 }
 
-export function planStart(hash: string, saved: Scene | null): StartPlan {
+/**
+ * `blank` is the scene a new visitor starts with: saved work equal to it is no work (nothing
+ * is displaced, nothing needs restoring).
+ */
+export function planStart(hash: string, saved: Scene | null, blank: Scene | null = null): StartPlan {
   const text = hashText(hash);
   const fallback = { scene: saved, source: saved ? ("saved" as const) : ("default" as const) };
   if (text.trim() === "") return { ...fallback, error: null, warnings: [], displaced: null };
   const r = decodeState(text);
   if (!r.ok) return { ...fallback, error: r.error, warnings: [], displaced: null };
-  const displaced = saved && !sameWork(saved, r.scene) ? saved : null;
+  const displaced = saved && !sameWork(saved, r.scene) && !(blank && sameWork(saved, blank)) ? saved : null;
   return { scene: r.scene, source: "link", error: null, warnings: r.warnings, displaced };
 }

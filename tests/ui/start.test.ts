@@ -31,6 +31,13 @@ describe("planStart: which scene the app opens with", () => {
     expect(plan.displaced).toBe(want.displaced);
   });
 
+  it("saved work that is only the blank scene is not displaced", () => {
+    const blank = S([C("catmullRom", pts)]);
+    const looked = { ...blank, view: { x: 1, y: 2, zoom: 90 } };
+    expect(planStart(link(theirs), looked, blank).displaced).toBeNull();
+    expect(planStart(link(theirs), mine, S([C("bezier", pts)])).displaced).toBe(mine);
+  });
+
   it("a link cut short still opens, with a warning", () => {
     const full = encodeState(S([C("catmullRom", [[1, 1], [2, 3], [4, 4], [6, 1], [8, 3]])]));
     const plan = planStart(`#${full.slice(0, full.length - 4)}`, null);
