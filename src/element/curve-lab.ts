@@ -24,7 +24,7 @@ import type { ThemeChoice } from "../ui/theme.js";
 import css from "./curve-lab.css?inline";
 
 /** The attributes the element reads. */
-export const CURVE_LAB_ATTRIBUTES = ["state", "preset", "panels", "readonly", "height", "theme", "app-url"] as const;
+export const CURVE_LAB_ATTRIBUTES = ["state", "preset", "panels", "readonly", "height", "theme", "fit", "app-url"] as const;
 
 /** Height used when the `height` attribute is missing or not a CSS length. */
 export const DEFAULT_HEIGHT = "480px";
@@ -207,6 +207,7 @@ export class CurveLabElement extends Base {
         this.#scene = null;
         break;
       case "preset":
+      case "fit":
         this.#scene = null;
         break;
     }
@@ -286,7 +287,9 @@ export class CurveLabElement extends Base {
       }
       scene = r.scene;
       warnings = r.warnings;
-      fit = r.fit;
+      // A state keeps its own view unless `fit` asks for framing (the box may not be the
+      // size of the app's canvas the link was made in).
+      fit = r.fit || flag(this.getAttribute("fit"));
     }
     const shown = parsePanels(this.getAttribute("panels"));
     if (scene && shown) scene = { ...scene, panels: shown.panels };

@@ -1,7 +1,7 @@
 /**
  * embed.html, the page for hosts that allow only iframes: one `<curve-lab>` filling the
  * frame, its scene from the hash (`embed.html#<state>`), options from the query
- * (`?readonly&panels=blending,matrix&theme=dark`). A new hash replaces the scene — the
+ * (`?readonly&panels=blending,matrix&theme=dark&fit`). A new hash replaces the scene — the
  * embedding page chose it — and the reader's changes are written back to the hash, so the
  * frame's own "Open in full app" and a reload keep them.
  */
@@ -13,7 +13,7 @@ defineCurveLab("curve-lab", { appUrl: new URL("./index.html", location.href).hre
 const el = document.querySelector<CurveLabElement>("curve-lab");
 if (el) {
   const q = new URLSearchParams(location.search);
-  for (const name of ["readonly", "panels", "theme", "preset"]) {
+  for (const name of ["readonly", "panels", "theme", "preset", "fit"]) {
     const v = q.get(name);
     if (v !== null) el.setAttribute(name, v);
   }

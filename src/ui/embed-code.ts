@@ -50,7 +50,9 @@ function height(o: EmbedOptions): number {
 export function elementSnippet(o: EmbedOptions): string {
   const base = htmlText(o.base);
   const state = htmlText(o.state);
-  const attrs = [`state="${state}"`, `height="${height(o)}px"`, o.readonly ? "readonly" : ""].filter(Boolean).join(" ");
+  // `fit`: the embed frames the curves in its own box, which is rarely the size of the
+  // canvas the scene was made on.
+  const attrs = [`state="${state}"`, `height="${height(o)}px"`, "fit", o.readonly ? "readonly" : ""].filter(Boolean).join(" ");
   return [
     `<script type="module" src="${base}curve-lab.js"></script>`,
     `<curve-lab ${attrs}>`,
@@ -61,6 +63,6 @@ export function elementSnippet(o: EmbedOptions): string {
 
 /** The iframe snippet: the embed page with the scene in its hash. */
 export function iframeSnippet(o: EmbedOptions): string {
-  const src = `${o.base}embed.html${o.readonly ? "?readonly" : ""}#${o.state}`;
+  const src = `${o.base}embed.html?${o.readonly ? "readonly&" : ""}fit#${o.state}`;
   return `<iframe src="${htmlText(src)}" title="${htmlText(o.title)}" width="100%" height="${height(o)}" loading="lazy"></iframe>`;
 }

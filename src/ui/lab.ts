@@ -25,7 +25,7 @@ import { Messages, type LabMessage } from "./messages.js";
 import { Notes } from "./notes.js";
 import { ParamBar } from "./param-bar.js";
 import { Store } from "./store.js";
-import { initTheme, readPalette, type ThemeChoice } from "./theme.js";
+import { initTheme, themePalette, type ThemeChoice } from "./theme.js";
 import { Toolbar } from "./toolbar.js";
 import css from "./styles.css?inline";
 
@@ -136,7 +136,7 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
     root: app,
     readonly: options.readonly ?? false,
     embedded,
-    palette: () => (palette ??= readPalette(app)),
+    palette: () => (palette ??= themePalette(app, theme.current())),
     invalidate,
     setUi(patch) {
       Object.assign(ui, patch);
@@ -262,7 +262,12 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
     const parts: [string, () => void][] = [
       ["toolbar", () => toolbar.update(scene)],
       ["notes", () => notes.update(scene)],
-      ["editor", () => editor.update(scene)],
+      ["editor", () => {
+        // A fit is due once the layout has settled: a drawing of the view before it would be
+        // thrown away (with many embeds starting at once, that is most of the start-up cost).
+        if (fitIn > 0 && editor.sized) return;
+        editor.update(scene);
+      }],
       ["compare", () => {
         compare.el.hidden = !scene.compare;
         if (scene.compare) compare.update(scene);
@@ -354,7 +359,7 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
       param.stop();
       unsubscribe();
       theme.destroy();
-      toolbar.menu.destroy();
+      toolbar.menu?.destroy();
       editor.destroy();
       compare.destroy();
       blending.destroy();

@@ -43,6 +43,19 @@ export function readPalette(el: Element): Palette {
   };
 }
 
+const palettes = new Map<string, Palette>();
+
+/**
+ * readPalette, once per theme for the whole page: every lab of a theme has the same colours,
+ * and reading them forces a style computation, which two dozen embeds starting together
+ * would otherwise pay one after another.
+ */
+export function themePalette(el: Element, theme: string): Palette {
+  let p = palettes.get(theme);
+  if (!p) palettes.set(theme, (p = readPalette(el)));
+  return p;
+}
+
 export type ThemeName = "light" | "dark";
 /** A theme to force: light, dark, or "auto" for the system's scheme. */
 export type ThemeChoice = ThemeName | "auto";

@@ -11,7 +11,8 @@ import { PresetsMenu } from "./presets-menu.js";
 
 export class Toolbar {
   readonly el: HTMLElement;
-  readonly menu: PresetsMenu;
+  /** The scenes menu (none when embedded). */
+  readonly menu: PresetsMenu | null;
   readonly #app: LabContext;
   readonly #chips: HTMLElement;
   readonly #undo: HTMLButtonElement;
@@ -27,7 +28,7 @@ export class Toolbar {
    */
   constructor(app: LabContext, onTheme: () => void, themeName: () => string, actions: readonly Node[] = []) {
     this.#app = app;
-    this.menu = new PresetsMenu(app);
+    this.menu = app.embedded ? null : new PresetsMenu(app);
     const store = app.store;
     this.#chips = h("div", { class: "cl-chips", role: "group", "aria-label": "Curves" });
     this.#add = h("button", { type: "button", class: "cl-btn cl-btn-quiet", title: "Add a curve", onclick: () => store.commit(addCurve(store.scene)) }, "+ Curve");
@@ -39,7 +40,7 @@ export class Toolbar {
       "header",
       { class: "cl-bar" },
       app.embedded ? null : h("span", { class: "cl-brand" }, "curvelab"),
-      app.embedded ? null : this.menu.el,
+      this.menu?.el,
       h("div", { class: "cl-bar-curves" }, this.#chips, app.readonly ? null : this.#add),
       actions.length ? h("div", { class: "cl-bar-actions" }, ...actions) : null,
       h("div", { class: "cl-bar-end" }, app.readonly ? null : this.#undo, app.readonly ? null : this.#redo, reset, this.#theme),

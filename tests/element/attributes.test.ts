@@ -5,7 +5,7 @@ describe("curvelab/element in Node", () => {
   it("imports without a DOM: no side effects beyond registering where it can", async () => {
     const mod = await import("../../src/element/define.js");
     expect(typeof mod.CurveLabElement).toBe("function");
-    expect(mod.CurveLabElement.observedAttributes).toEqual(["state", "preset", "panels", "readonly", "height", "theme", "app-url"]);
+    expect(mod.CurveLabElement.observedAttributes).toEqual(["state", "preset", "panels", "readonly", "height", "theme", "fit", "app-url"]);
     // Without customElements the class comes back unregistered.
     expect(mod.defineCurveLab("x-curve")).toBe(mod.CurveLabElement);
   });

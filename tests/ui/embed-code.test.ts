@@ -10,7 +10,9 @@ const base = "https://example.edu/curvelab/";
 function attrs(html: string, name: string): Record<string, string> {
   const m = new RegExp(`<${name}\\b([^>]*)>`).exec(html);
   if (!m) throw new Error(`no <${name}>`);
-  return Object.fromEntries([...m[1]!.matchAll(/([\w-]+)(?:="([^"]*)")?/g)].map((a) => [a[1]!, a[2] ?? ""]));
+  // Values as a browser reads them: character references decoded.
+  const decode = (v: string) => v.replace(/&quot;/g, '"').replace(/&lt;/g, "<").replace(/&gt;/g, ">").replace(/&amp;/g, "&");
+  return Object.fromEntries([...m[1]!.matchAll(/([\w-]+)(?:="([^"]*)")?/g)].map((a) => [a[1]!, decode(a[2] ?? "")]));
 }
 
 describe("embed snippets", () => {
@@ -20,6 +22,7 @@ describe("embed snippets", () => {
     const el = attrs(html, "curve-lab");
     expect(el.state).toBe(state);
     expect(el.height).toBe("480px");
+    expect(el).toHaveProperty("fit", "");
     expect(el).not.toHaveProperty("readonly");
     const back = decodeState(el.state!);
     expect(back.ok && encodeState(back.scene)).toBe(state);
@@ -37,8 +40,8 @@ describe("embed snippets", () => {
 
   it("the iframe snippet points at embed.html with the state in the hash", () => {
     const f = attrs(iframeSnippet({ state, base, title: "A curve", readonly: true, height: 400 }), "iframe");
-    expect(f).toMatchObject({ src: `${base}embed.html?readonly#${state}`, title: "A curve", height: "400", width: "100%", loading: "lazy" });
-    expect(attrs(iframeSnippet({ state, base, title: "x" }), "iframe").src).toBe(`${base}embed.html#${state}`);
+    expect(f).toMatchObject({ src: `${base}embed.html?readonly&fit#${state}`, title: "A curve", height: "400", width: "100%", loading: "lazy" });
+    expect(attrs(iframeSnippet({ state, base, title: "x" }), "iframe").src).toBe(`${base}embed.html?fit#${state}`);
   });
 
   it("escapes what it writes, so a title cannot open markup", () => {
