@@ -265,3 +265,29 @@ test("the wheel scrolls the lecture page over an embed, and zooms once the reade
   await page.mouse.wheel(0, 100);
   await expect.poll(zoom).toBeLessThan(z1);
 });
+
+test("Ctrl+Z undoes in the embed that has focus, and only there", async ({ page }) => {
+  await page.goto("/embed-demo.html");
+  const hermite = page.locator('curve-lab[preset="fig4-hermite"]');
+  const cardinal = page.locator('curve-lab[preset="fig6-tensions"]');
+  const x = (el: Locator) => el.getByRole("button", { name: "Control point 2", exact: true }).getAttribute("data-x");
+  await ready(hermite);
+  const h0 = await x(hermite);
+  await dragBy(page, await pointAt(hermite, "Control point 2"), 30, 10);
+  await expect.poll(() => x(hermite)).not.toBe(h0);
+  await ready(cardinal);
+  const c0 = await x(cardinal);
+  await dragBy(page, await pointAt(cardinal, "Control point 2"), 30, 10);
+  await expect.poll(() => x(cardinal)).not.toBe(c0);
+  const c1 = await x(cardinal);
+  const h1 = await x(hermite);
+  // Focus on the page itself: no embed takes the shortcut.
+  await page.locator("h1").click();
+  await page.keyboard.press("Control+z");
+  expect([await x(hermite), await x(cardinal)]).toEqual([h1, c1]);
+  // Focus in the cardinal embed: only it goes back.
+  await cardinal.locator(".cl-view-main canvas").click({ position: { x: 6, y: 6 } });
+  await page.keyboard.press("Control+z");
+  await expect.poll(() => x(cardinal)).toBe(c0);
+  expect(await x(hermite)).toBe(h1);
+});

@@ -332,7 +332,10 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
     }
   };
   // On a page of its own the app also takes the shortcuts when nothing in particular has focus.
-  const keyTarget: HTMLElement | Document = root instanceof ShadowRoot ? app : root.ownerDocument;
+  // Embedded (in a shadow root, or among other labs of a page), only keys inside this lab:
+  // Ctrl+Z on the page must not undo every embed at once.
+  const shadowed = root instanceof ShadowRoot || root.getRootNode() instanceof ShadowRoot;
+  const keyTarget: HTMLElement | Document = shadowed || embedded ? app : root.ownerDocument;
   const onDocKey = (e: Event) => {
     const t = e.target as Node;
     if (t === app.ownerDocument.body || app.contains(t)) onKey(e as KeyboardEvent);
