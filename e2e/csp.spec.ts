@@ -137,7 +137,7 @@ test("the iframe page, alone and inside a page that sets the same policy", async
   await page.goto(`${server!.url}csp-host-test.html`);
   const frame = page.frameLocator("iframe");
   await expect(frame.locator(".cl-app")).toHaveAttribute("data-ready", "true");
-  await expect(frame.getByRole("heading", { name: /Figure 5/ })).toBeVisible();
+  await expect(frame.getByRole("button", { name: "Control point 4", exact: true })).toHaveAttribute("data-x", "9");
   expect(await violations()).toEqual([]);
   expect(errors).toEqual([]);
 });

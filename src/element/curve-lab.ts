@@ -297,7 +297,12 @@ export class CurveLabElement extends Base {
     this.#link.className = "cl-btn cl-btn-small cl-btn-link ce-open";
     this.#link.target = "_blank";
     this.#link.rel = "noopener";
-    this.#link.textContent = "Open in full app ↗";
+    // In a small box only "Open ↗" is shown; the whole phrase stays the link's name.
+    const long = document.createElement("span");
+    long.className = "ce-long";
+    long.textContent = " in full app";
+    this.#link.append("Open", long, " ↗");
+    this.#link.setAttribute("aria-label", "Open in full app");
     this.#link.title = "Open this scene in the full curve lab, in a new tab";
     const mount = document.createElement("div");
     mount.className = "ce-lab";

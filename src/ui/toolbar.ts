@@ -31,11 +31,11 @@ export class Toolbar {
     this.menu = app.embedded ? null : new PresetsMenu(app);
     const store = app.store;
     this.#chips = h("div", { class: "cl-chips", role: "group", "aria-label": "Curves" });
-    this.#add = h("button", { type: "button", class: "cl-btn cl-btn-quiet", title: "Add a curve", onclick: () => store.commit(addCurve(store.scene)) }, "+ Curve");
+    this.#add = h("button", { type: "button", class: "cl-btn cl-btn-quiet cl-add-curve", title: "Add a curve", onclick: () => store.commit(addCurve(store.scene)) }, "+ Curve");
     this.#undo = h("button", { type: "button", class: "cl-btn", title: "Undo (Ctrl+Z)", onclick: () => store.undo() }, "Undo");
     this.#redo = h("button", { type: "button", class: "cl-btn", title: "Redo (Ctrl+Shift+Z)", onclick: () => store.redo() }, "Redo");
     const reset = h("button", { type: "button", class: "cl-btn", title: "Fit every curve in the view (0 on the canvas)", onclick: () => app.fit() }, "Reset view");
-    this.#theme = h("button", { type: "button", class: "cl-btn cl-btn-icon", "aria-pressed": "false", onclick: () => onTheme() }, "Dark theme");
+    this.#theme = h("button", { type: "button", class: "cl-btn cl-btn-icon cl-theme-toggle", "aria-pressed": "false", onclick: () => onTheme() }, "Dark theme");
     this.el = h(
       "header",
       { class: "cl-bar" },
