@@ -62,6 +62,23 @@ export function parsePanels(value: string | null): { panels: PanelId[]; settings
   return { panels: PANELS.filter((p) => words.includes(p)), settings: words.includes(SETTINGS_PANEL) };
 }
 
+/**
+ * The app page for "Open in full app": an http(s) URL (relative ones resolved against the
+ * page), without its hash; anything else (javascript:, data:, garbage) gives null and hides
+ * the link.
+ */
+export function safeAppUrl(value: string | null, base: string): string | null {
+  if (!value) return null;
+  try {
+    const u = new URL(value, base);
+    if (u.protocol !== "http:" && u.protocol !== "https:") return null;
+    u.hash = "";
+    return u.href;
+  } catch {
+    return null;
+  }
+}
+
 function parseTheme(value: string | null): ThemeChoice {
   return value === "light" || value === "dark" ? value : "auto";
 }
@@ -217,8 +234,7 @@ export class CurveLabElement extends Base {
 
   #appUrl(): string | null {
     const own = this.getAttribute("app-url");
-    const url = own ?? (this.constructor as typeof CurveLabElement).appUrl;
-    return url ? url.split("#")[0]! : null;
+    return safeAppUrl(own ?? (this.constructor as typeof CurveLabElement).appUrl, document.baseURI);
   }
 
   #updateLink(): void {

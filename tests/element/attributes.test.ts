@@ -54,3 +54,21 @@ describe("parsePanels", async () => {
     expect(parsePanels(value)).toEqual(want);
   });
 });
+
+describe("safeAppUrl", async () => {
+  const { safeAppUrl } = await import("../../src/element/curve-lab.js");
+  const page = "https://course.example.edu/week5/notes.html";
+  it.each([
+    ["https://example.edu/curvelab/", "https://example.edu/curvelab/"],
+    ["../curvelab/index.html#old", "https://course.example.edu/curvelab/index.html"],
+    ["http://localhost:5173/index.html", "http://localhost:5173/index.html"],
+    ["javascript:alert(1)", null],
+    [" JavaScript:alert(1)", null],
+    ["data:text/html,<script>alert(1)</script>", null],
+    ["http://[bad", null],
+    ["", null],
+    [null, null],
+  ])("%j → %j", (value, want) => {
+    expect(safeAppUrl(value, page)).toBe(want);
+  });
+});
