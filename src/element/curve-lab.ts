@@ -316,8 +316,9 @@ export class CurveLabElement extends Base {
     // In a small box only "Open ↗" is shown; the whole phrase stays the link's name.
     const long = document.createElement("span");
     long.className = "ce-long";
-    long.textContent = " in full app";
-    this.#link.append("Open", long, " ↗");
+    // No-break spaces: the link is a flex box, whose items lose plain edge spaces.
+    long.textContent = "\u00a0in full app";
+    this.#link.append("Open", long, "\u00a0↗");
     this.#link.setAttribute("aria-label", "Open in full app");
     this.#link.title = "Open this scene in the full curve lab, in a new tab";
     const mount = document.createElement("div");
