@@ -9,6 +9,7 @@
  */
 import { arcLength, sample } from "../lib/index.js";
 import type { PolyCurve } from "../lib/polynomial.js";
+import { isClosed } from "../state/closed.js";
 import { movePoints, select, setView } from "../state/actions.js";
 import { insertAt, projectOnEdge, type InsertTarget } from "../state/insert.js";
 import type { CurveState, Scene, Vec } from "../state/scene.js";
@@ -34,22 +35,6 @@ type Gesture =
   | { kind: "pinch"; d0: number; mid: Vec; view: Scene["view"] };
 
 let dragCount = 0;
-
-/** Whether a curve closes on itself (its polygon is drawn closed, its seam gets a continuity label). */
-export function isClosed(c: CurveState): boolean {
-  switch (c.family) {
-    case "cardinal":
-    case "catmullRom":
-    case "kochanekBartels":
-      return c.ends === "closed";
-    case "bspline":
-      return c.bsplineEnds === "closed";
-    case "naturalSpline":
-      return c.naturalEnds === "closed";
-    default:
-      return false;
-  }
-}
 
 const samePoints = (a: readonly Vec[], b: readonly Vec[]) => a.length === b.length && a.every((p, i) => p[0] === b[i]![0] && p[1] === b[i]![1]);
 
@@ -105,6 +90,7 @@ export class Editor {
   }
 
   destroy(): void {
+    clearTimeout(this.#hintTimer);
     this.#resize.disconnect();
     this.#overlay?.destroy();
   }
@@ -583,6 +569,13 @@ export class Editor {
   }
 
   #wheel(e: WheelEvent): void {
+    // Embedded in a page, the wheel scrolls the page, as readers expect, until they work in
+    // the lab: it zooms once the canvas has focus (a click on it), or with Ctrl/⌘ (and
+    // trackpad pinches, which arrive with ctrlKey).
+    if (this.#app.embedded && !(e.ctrlKey || e.metaKey) && (this.canvas.getRootNode() as Document | ShadowRoot).activeElement !== this.canvas) {
+      this.#wheelHint();
+      return;
+    }
     e.preventDefault();
     this.#app.inputMark();
     const [sx, sy] = this.#local(e);
@@ -591,6 +584,22 @@ export class Editor {
     // Trackpad pinches arrive as wheel events with ctrlKey and small deltas.
     const k = Math.exp(-e.deltaY * (e.ctrlKey ? 0.01 : 0.0015) * (e.deltaMode === 1 ? 16 : 1));
     store.replace(setView(store.scene, zoomAt(vp, sx, sy, k)));
+  }
+
+  #hint: HTMLElement | null = null;
+  #hintTimer = 0;
+
+  /** "Hold Ctrl to zoom", for a moment over the canvas (once per wheel gesture). */
+  #wheelHint(): void {
+    if (!this.#hint) {
+      this.#hint = h("div", { class: "cl-wheel-hint", "aria-hidden": "true" }, "Click the canvas or hold Ctrl (⌘) to zoom with the wheel");
+      this.el.append(this.#hint);
+    }
+    this.#hint.hidden = false;
+    clearTimeout(this.#hintTimer);
+    this.#hintTimer = window.setTimeout(() => {
+      if (this.#hint) this.#hint.hidden = true;
+    }, 1200);
   }
 
   #key(e: KeyboardEvent): void {

@@ -11,7 +11,8 @@ import { PresetsMenu } from "./presets-menu.js";
 
 export class Toolbar {
   readonly el: HTMLElement;
-  readonly menu: PresetsMenu;
+  /** The scenes menu (none when embedded). */
+  readonly menu: PresetsMenu | null;
   readonly #app: LabContext;
   readonly #chips: HTMLElement;
   readonly #undo: HTMLButtonElement;
@@ -20,22 +21,28 @@ export class Toolbar {
   readonly #theme: HTMLButtonElement;
   #sig = "";
 
-  constructor(app: LabContext, onTheme: () => void, themeName: () => string) {
+  /**
+   * `actions` are extra controls placed before the undo buttons (the app's share and file
+   * buttons, an embed's "Open in full app" link). An embedded lab has no brand and no scenes
+   * menu: the page around it chose the scene.
+   */
+  constructor(app: LabContext, onTheme: () => void, themeName: () => string, actions: readonly Node[] = []) {
     this.#app = app;
-    this.menu = new PresetsMenu(app);
+    this.menu = app.embedded ? null : new PresetsMenu(app);
     const store = app.store;
     this.#chips = h("div", { class: "cl-chips", role: "group", "aria-label": "Curves" });
-    this.#add = h("button", { type: "button", class: "cl-btn cl-btn-quiet", title: "Add a curve", onclick: () => store.commit(addCurve(store.scene)) }, "+ Curve");
+    this.#add = h("button", { type: "button", class: "cl-btn cl-btn-quiet cl-add-curve", title: "Add a curve", onclick: () => store.commit(addCurve(store.scene)) }, "+ Curve");
     this.#undo = h("button", { type: "button", class: "cl-btn", title: "Undo (Ctrl+Z)", onclick: () => store.undo() }, "Undo");
     this.#redo = h("button", { type: "button", class: "cl-btn", title: "Redo (Ctrl+Shift+Z)", onclick: () => store.redo() }, "Redo");
     const reset = h("button", { type: "button", class: "cl-btn", title: "Fit every curve in the view (0 on the canvas)", onclick: () => app.fit() }, "Reset view");
-    this.#theme = h("button", { type: "button", class: "cl-btn cl-btn-icon", "aria-pressed": "false", onclick: () => onTheme() }, "Dark theme");
+    this.#theme = h("button", { type: "button", class: "cl-btn cl-btn-icon cl-theme-toggle", "aria-pressed": "false", onclick: () => onTheme() }, "Dark theme");
     this.el = h(
       "header",
       { class: "cl-bar" },
-      h("span", { class: "cl-brand" }, "curvelab"),
-      this.menu.el,
+      app.embedded ? null : h("span", { class: "cl-brand" }, "curvelab"),
+      this.menu?.el,
       h("div", { class: "cl-bar-curves" }, this.#chips, app.readonly ? null : this.#add),
+      actions.length ? h("div", { class: "cl-bar-actions" }, ...actions) : null,
       h("div", { class: "cl-bar-end" }, app.readonly ? null : this.#undo, app.readonly ? null : this.#redo, reset, this.#theme),
     );
     this.#themeName = themeName;
