@@ -59,8 +59,11 @@ describe("npm pack → install in an empty folder → import and type-check", ()
     expect(files).toContain("package/dist/lib/index.d.ts");
     expect(files).toContain("package/dist/lib/curves/bezier.d.ts");
     expect(files.some((f) => f.startsWith("package/src/") || f.startsWith("package/tests/"))).toBe(false);
-    // Every module ships with its declaration file.
-    for (const js of files.filter((f) => f.endsWith(".js"))) expect(files, js).toContain(js.replace(/\.js$/, ".d.ts"));
+    // Every module of the library and the state model ships with its declaration file (the
+    // element's bundle chunks are internal; its entry points are checked by package-element).
+    const modules = files.filter((f) => /^package\/dist\/(lib|state)\/.*\.js$/.test(f));
+    expect(modules.length).toBeGreaterThan(20);
+    for (const js of modules) expect(files, js).toContain(js.replace(/\.js$/, ".d.ts"));
   });
 
   it("a plain Node ESM script imports { bezier } from \"curvelab\" and computes with it", () => {
