@@ -1,0 +1,109 @@
+// `npm run bench:ui`: builds the site (and the benchmark's scene page), serves the built files,
+// runs bench/ui/ui.bench.ts in Chromium, prints the table, saves bench/results/ui-latest.json
+// and .md, and exits with 1 when a target is missed (2 when the run itself failed).
+//
+// Environment: BENCH_UI_PORT (default 5260), BENCH_MOVES (400), BENCH_LOADS (10),
+// BENCH_PROFILE=1 (unminified build + a CPU profile per drag in bench/results/profiles/),
+// BENCH_NO_BUILD=1 (reuse dist/), BENCH_GREP=<title part> (run only some scenarios).
+import { spawn, spawnSync } from "node:child_process";
+import { cpus } from "node:os";
+import { mkdirSync, readFileSync, rmSync, writeFileSync } from "node:fs";
+import { serve } from "./serve.mjs";
+
+const port = Number(process.env.BENCH_UI_PORT ?? 5260);
+const profile = process.env.BENCH_PROFILE === "1";
+const raw = "bench/results/ui-raw.json.tmp";
+
+function run(cmd, args, env = {}) {
+  const r = spawnSync(cmd, args, { stdio: "inherit", env: { ...process.env, ...env } });
+  return r.status ?? 1;
+}
+
+if (process.env.BENCH_NO_BUILD !== "1") {
+  const minify = profile ? ["--minify", "false"] : [];
+  if (run("npx", ["vite", "build", "--logLevel", "warn", ...minify]) !== 0) process.exit(2);
+  if (run("npx", ["vite", "build", "--config", "bench/ui/vite.config.ts", ...minify]) !== 0) process.exit(2);
+}
+
+const server = await serve({ "/bench/": "dist/bench-ui", "/": "dist/site" }, port);
+rmSync(raw, { force: true });
+// Asynchronously: the server answers from this process's event loop.
+const status = await new Promise((done) => {
+  const grep = process.env.BENCH_GREP ? ["-g", process.env.BENCH_GREP] : [];
+  const child = spawn("npx", ["playwright", "test", "-c", "playwright.bench.config.ts", ...grep], {
+    stdio: "inherit",
+    env: { ...process.env, BENCH_URL: server.url, BENCH_OUT: raw, ...(profile ? { BENCH_PROFILE_DIR: "bench/results/profiles" } : {}) },
+  });
+  child.on("exit", (code) => done(code ?? 1));
+});
+await server.close();
+
+let data;
+try {
+  data = JSON.parse(readFileSync(raw, "utf8"));
+} catch {
+  console.error("bench:ui: no results were written");
+  process.exit(2);
+}
+rmSync(raw, { force: true });
+
+const chromium = data.browser;
+data.machine = {
+  nproc: cpus().length,
+  cpu: cpus()[0]?.model ?? "unknown",
+  node: process.version,
+  chromium,
+  command: "npm run bench:ui",
+  build: profile ? "vite build --minify false (profiling)" : "vite build (production)",
+};
+
+const f = (x) => (Number.isFinite(x) ? x.toFixed(2) : "—");
+const verdict = (m) => (m === true ? "met" : m === false ? "MISSED" : "not run");
+const rows = [];
+for (const s of data.scenarios) {
+  if (s.kind === "drag") {
+    rows.push([s.title, `${s.moves} moves, ${s.frames} frames`, f(s.js.p50), f(s.js.p95), f(s.js.max), `p95 ≤ ${s.target.ms} ms`, verdict(s.met)]);
+  } else if (s.kind === "embed" && s.status) {
+    rows.push([s.title, s.status, "—", "—", "—", "all drawn ≤ 1500 ms, heap ≤ 40 MB", verdict(s.met)]);
+  } else if (s.kind === "embed") {
+    rows.push([`${s.title}: all drawn (ms after navigation)`, `${s.loads} loads, ${s.drawn}/${s.embeds} embeds`, f(s.allDrawn.p50), f(s.allDrawn.p95), f(s.allDrawn.max), `max ≤ ${s.target.ms} ms`, verdict(s.allDrawn.max <= s.target.ms && s.embeds >= 24)]);
+    rows.push([`${s.title}: JS heap after GC (MB)`, `${s.loads} loads`, f(s.heapMB.p50), f(s.heapMB.p95), f(s.heapMB.max), `max ≤ ${s.target.heapMB} MB`, verdict(s.heapMB.max <= s.target.heapMB)]);
+  } else if (s.kind === "load") {
+    rows.push([`${s.title} (ms)`, `${s.loads} cold loads`, f(s.firstDraw.p50), f(s.firstDraw.p95), f(s.firstDraw.max), `max ≤ ${s.target.ms} ms`, verdict(s.met)]);
+  }
+}
+const head = ["Scenario", "Samples", "p50", "p95", "max", "Target", "Result"];
+const md = [
+  `| ${head.join(" | ")} |`,
+  `|${head.map((_, i) => (i >= 2 && i <= 4 ? "---:" : "---")).join("|")}|`,
+  ...rows.map((r) => `| ${r.join(" | ")} |`),
+].join("\n");
+const drags = data.scenarios.filter((s) => s.kind === "drag");
+const detail = drags.length
+  ? [
+      "",
+      "Per drag frame, ms (p50 / p95 / max): handlers, frame drawing, and the span from the input mark to the drawn mark (idle wait included):",
+      "",
+      "| Scenario | handlers | drawing | input → drawn |",
+      "|---|---|---|---|",
+      ...drags.map((s) => `| ${s.id} | ${f(s.handler.p50)} / ${f(s.handler.p95)} / ${f(s.handler.max)} | ${f(s.frame.p50)} / ${f(s.frame.p95)} / ${f(s.frame.max)} | ${f(s.latency.p50)} / ${f(s.latency.p95)} / ${f(s.latency.max)} |`),
+    ].join("\n")
+  : "";
+const m = data.machine;
+const header = `Run ${data.date} — ${m.command}; ${m.build}; ${m.nproc} × ${m.cpu}; Node ${m.node}; Chromium ${m.chromium}; window ${data.viewport.width} × ${data.viewport.height} at DPR 1.`;
+const text = `${header}\n\n${md}\n${detail}\n`;
+console.log(`\n${text}`);
+mkdirSync("bench/results", { recursive: true });
+if (!profile) {
+  writeFileSync("bench/results/ui-latest.json", `${JSON.stringify(data, null, 2)}\n`);
+  writeFileSync("bench/results/ui-latest.md", text);
+}
+const missed = data.scenarios.filter((s) => s.met === false);
+if (status !== 0) {
+  console.error("bench:ui: the benchmark run failed (see above)");
+  process.exit(2);
+}
+if (missed.length) {
+  console.error(`bench:ui: target missed: ${missed.map((s) => s.id).join(", ")}`);
+  process.exit(1);
+}
