@@ -102,6 +102,59 @@ test("a drag leaves performance marks in input/drawn pairs for the benchmark", a
   const names = await page.evaluate(() => performance.getEntriesByType("mark").map((m) => m.name).filter((n) => n.startsWith("curvelab:")));
   expect(names.length).toBeGreaterThanOrEqual(4);
   names.forEach((n, i) => expect(n).toBe(i % 2 === 0 ? "curvelab:input" : "curvelab:drawn"));
+  // The drawn mark says how much of the span was JavaScript: the handlers plus the frame,
+  // never more than the span from the input to the end of the drawing.
+  const pairs = await page.evaluate(() => {
+    const ms = performance.getEntriesByType("mark").filter((m) => m.name.startsWith("curvelab:")) as PerformanceMark[];
+    const out: { span: number; js: number; handler: number; frame: number; curves: number }[] = [];
+    for (let i = 0; i + 1 < ms.length; i += 2) {
+      const d = ms[i + 1]!.detail as { js: number; handler: number; frame: number; curves: number };
+      out.push({ span: ms[i + 1]!.startTime - ms[i]!.startTime, ...d });
+    }
+    return out;
+  });
+  for (const p of pairs) {
+    expect(p.handler).toBeGreaterThanOrEqual(0);
+    expect(p.frame).toBeGreaterThan(0);
+    expect(p.js).toBeCloseTo(p.handler + p.frame, 6);
+    expect(p.js).toBeLessThanOrEqual(p.span + 0.01);
+    expect(p.curves).toBe(1);
+  }
+});
+
+test("a dragged point leaves no trace behind, and what it does not move stays as it was", async ({ page }) => {
+  await open(page);
+  const box = (await page.locator(".cl-view-main canvas").boundingBox())!;
+  /** RGBA of the main canvas around a page point (device pixels = CSS pixels here). */
+  const read = (p: { x: number; y: number }, r: number) =>
+    page.locator(".cl-view-main canvas").evaluate((c, [x, y, r]) => Array.from((c as HTMLCanvasElement).getContext("2d")!.getImageData(x! - r!, y! - r!, 2 * r! + 1, 2 * r! + 1).data), [p.x - box.x, p.y - box.y, r] as const);
+  const a = await screenOf(page, "Control point 4");
+  const p1 = await screenOf(page, "Control point 1"), p2 = await screenOf(page, "Control point 2");
+  // The default Catmull-Rom (natural ends): point 4 moves segments 2–5, never the first one,
+  // which runs from point 1 to point 2; around the middle of its polygon edge nothing moves.
+  const first = { x: Math.round((p1.x + p2.x) / 2), y: Math.round((p1.y + p2.y) / 2) };
+  const farBefore = await read(first, 8);
+  const centre = (px: number[]) => px.slice(0, 3).join(",");
+  // The same lines stroked as other paths may differ by a level or two of antialiasing, never more.
+  const alike = (x: number[], y: number[]) => x.length === y.length && x.every((v, i) => Math.abs(v - y[i]!) <= 8);
+  const pointColor = centre(await read(a, 0));
+  await page.mouse.move(a.x, a.y);
+  await page.mouse.down();
+  await page.mouse.move(a.x, a.y + 120, { steps: 12 });
+  await settle(page);
+  await expect(page.locator(".cl-view-main .cl-hud")).toHaveText("Moving point 4 changed 4 of 5 segments");
+  // Nowhere along the way (the moves were 10 px apart) is the point still drawn; the last
+  // 20 px are left out, where its rings (radius 11, its colour) reach.
+  for (let dy = 0; dy <= 100; dy += 10) {
+    const was = await read({ x: a.x, y: a.y + dy }, 2);
+    for (let k = 0; k < was.length; k += 4) expect(was.slice(k, k + 3).join(",")).not.toBe(pointColor);
+  }
+  expect(centre(await read({ x: a.x, y: a.y + 120 }, 0))).toBe(pointColor);
+  expect(alike(await read(first, 8), farBefore)).toBe(true);
+  await page.mouse.up();
+  await settle(page);
+  expect(alike(await read(first, 8), farBefore)).toBe(true);
+  expect(centre(await read({ x: a.x, y: a.y + 120 }, 0))).toBe(pointColor);
 });
 
 test("mountLab works inside a shadow root, and read-only mounts refuse edits", async ({ page }) => {

@@ -3,6 +3,7 @@
  * second agree, "C0 G1" where only the direction of the tangent does, and so on.
  */
 import { continuityAt, type Curve } from "../lib/index.js";
+import { PolyCurve, type PieceSpec } from "../lib/polynomial.js";
 import { drawLabel } from "./curves.js";
 import type { Palette } from "./palette.js";
 import type { Viewport } from "./viewport.js";
@@ -14,6 +15,24 @@ export interface JointLabel {
 }
 
 const cache = new WeakMap<Curve, JointLabel[]>();
+/**
+ * Continuity at a joint depends only on the two segments that meet there. Segments are
+ * immutable values, and a curve rebuilt after a point moved keeps its unchanged ones (see
+ * state/rebuild.ts), so during a drag only the joints next to a changed segment are analysed.
+ */
+const pairs = new WeakMap<PieceSpec, WeakMap<PieceSpec, { C: number; G: number }>>();
+
+function continuityOf(curve: Curve, k: number, t: number): { C: number; G: number } {
+  if (!(curve instanceof PolyCurve)) return continuityAt(curve, t);
+  const n = curve.segments;
+  const left = curve.pieces[k === 0 || k === n ? n - 1 : k - 1], right = curve.pieces[k === 0 || k === n ? 0 : k];
+  if (!left || !right) return continuityAt(curve, t);
+  let m = pairs.get(left);
+  if (!m) pairs.set(left, (m = new WeakMap()));
+  let r = m.get(right);
+  if (!r) m.set(right, (r = continuityAt(curve, t)));
+  return r;
+}
 
 /** "C2", "C0 G1", "C∞" (one polynomial on both sides), "broken" (positions differ). */
 export function continuityText(C: number, G: number): string {
@@ -35,7 +54,7 @@ export function jointLabels(curve: Curve, closed: boolean, max = 60): JointLabel
     const from = closed ? 0 : 1;
     for (let k = from; k < j.length - 1; k++) {
       const t = j[k]!;
-      const { C, G } = continuityAt(curve, t);
+      const { C, G } = continuityOf(curve, k, t);
       labels.push({ t, point: curve.point(t), text: continuityText(C, G) });
     }
   }

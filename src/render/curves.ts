@@ -39,8 +39,17 @@ export function drawCurve(ctx: CanvasRenderingContext2D, vp: Viewport, curve: Cu
   stroke(ctx, vp, s);
 }
 
-/** Only the listed segments (for the locality highlight), sampled at about 4 px. */
+/**
+ * Only the listed segments (for the locality highlight): exact Bézier pieces up to degree 3,
+ * sampled at about 4 px above it.
+ */
 export function drawSegments(ctx: CanvasRenderingContext2D, vp: Viewport, curve: PolyCurve, segments: readonly number[], s: Stroke): void {
+  if (curve.degree <= 3 && curve.dimension >= 2) {
+    const keep = new Uint8Array(curve.segments);
+    for (const seg of segments) if (seg >= 0 && seg < curve.segments) keep[seg] = 1;
+    drawCurvePieces(ctx, vp, curve, (seg) => keep[seg] === 1, s);
+    return;
+  }
   screenTransform(ctx, vp);
   ctx.beginPath();
   const p = [0, 0];
@@ -61,16 +70,69 @@ export function drawSegments(ctx: CanvasRenderingContext2D, vp: Viewport, curve:
   stroke(ctx, vp, s);
 }
 
-/** A polyline through points (the control polygon, or a construction level). */
-export function drawPolyline(ctx: CanvasRenderingContext2D, vp: Viewport, points: readonly (readonly number[])[], s: Stroke, closed = false): void {
+/**
+ * A polyline through points (the control polygon, or a construction level). With `edges`,
+ * only the edges i → i + 1 it accepts (edge n − 1 closes the polygon), in runs.
+ */
+export function drawPolyline(ctx: CanvasRenderingContext2D, vp: Viewport, points: readonly (readonly number[])[], s: Stroke, closed = false, edges: ((i: number) => boolean) | null = null): void {
   screenTransform(ctx, vp);
   ctx.beginPath();
-  points.forEach((q, i) => {
-    const [sx, sy] = toScreen(vp, q[0]!, q[1]!);
-    if (i === 0) ctx.moveTo(sx, sy);
-    else ctx.lineTo(sx, sy);
-  });
-  if (closed && points.length > 2) ctx.closePath();
+  const n = points.length;
+  if (!edges) {
+    for (let i = 0; i < n; i++) {
+      const q = points[i]!;
+      const sx = vp.width / 2 + (q[0]! - vp.x) * vp.zoom, sy = vp.height / 2 - (q[1]! - vp.y) * vp.zoom;
+      if (i === 0) ctx.moveTo(sx, sy);
+      else ctx.lineTo(sx, sy);
+    }
+    if (closed && n > 2) ctx.closePath();
+  } else {
+    const m = closed && n > 2 ? n : n - 1;
+    let open = false;
+    for (let i = 0; i < m; i++) {
+      if (!edges(i)) {
+        open = false;
+        continue;
+      }
+      const a = points[i]!, b = points[(i + 1) % n]!;
+      if (!open) ctx.moveTo(vp.width / 2 + (a[0]! - vp.x) * vp.zoom, vp.height / 2 - (a[1]! - vp.y) * vp.zoom);
+      ctx.lineTo(vp.width / 2 + (b[0]! - vp.x) * vp.zoom, vp.height / 2 - (b[1]! - vp.y) * vp.zoom);
+      open = true;
+    }
+  }
+  stroke(ctx, vp, s);
+}
+
+/**
+ * The segments of a curve of degree 3 or less that `keep` accepts, each as the exact Bézier
+ * piece of its power form (b₀ = a₀, b₁ = a₀ + a₁/3, b₂ = a₀ + 2a₁/3 + a₂/3, b₃ = a₀ + a₁ +
+ * a₂ + a₃), the same path `drawCurve` strokes for those segments. Higher degrees go through
+ * `drawCurve` whole.
+ */
+export function drawCurvePieces(ctx: CanvasRenderingContext2D, vp: Viewport, curve: PolyCurve, keep: (segment: number) => boolean, s: Stroke): void {
+  if (curve.degree > 3 || curve.dimension < 2) {
+    drawCurve(ctx, vp, curve, s);
+    return;
+  }
+  worldTransform(ctx, vp);
+  ctx.beginPath();
+  const deg = curve.degree, dim = curve.dimension, c = curve.coef;
+  let lastX = NaN, lastY = NaN;
+  for (let seg = 0; seg < curve.segments; seg++) {
+    if (!keep(seg)) continue;
+    const base = seg * (deg + 1) * dim;
+    const a0x = c[base]!, a0y = c[base + 1]!;
+    const a1x = deg >= 1 ? c[base + dim]! : 0, a1y = deg >= 1 ? c[base + dim + 1]! : 0;
+    const a2x = deg >= 2 ? c[base + 2 * dim]! : 0, a2y = deg >= 2 ? c[base + 2 * dim + 1]! : 0;
+    const a3x = deg >= 3 ? c[base + 3 * dim]! : 0, a3y = deg >= 3 ? c[base + 3 * dim + 1]! : 0;
+    const tol = 1e-12 * Math.max(1, Math.abs(a0x), Math.abs(a0y));
+    if (!(Math.abs(a0x - lastX) <= tol && Math.abs(a0y - lastY) <= tol)) ctx.moveTo(a0x, a0y);
+    const ex = a0x + a1x + a2x + a3x, ey = a0y + a1y + a2y + a3y;
+    if (deg <= 1) ctx.lineTo(ex, ey);
+    else ctx.bezierCurveTo(a0x + a1x / 3, a0y + a1y / 3, a0x + (2 * a1x) / 3 + a2x / 3, a0y + (2 * a1y) / 3 + a2y / 3, ex, ey);
+    lastX = ex;
+    lastY = ey;
+  }
   stroke(ctx, vp, s);
 }
 
@@ -151,9 +213,45 @@ export function drawArrow(ctx: CanvasRenderingContext2D, vp: Viewport, from: rea
   stroke(ctx, vp, s);
 }
 
-const widths = new Map<string, number>();
+/** Label pills already drawn, by font, text, colours and pixel density (a frame redraws the same few). */
+const sprites = new Map<string, { canvas: HTMLCanvasElement; w: number }>();
+const SPRITES = 256;
 
-/** Text next to a world point, on a background pill so it reads over curves and grid. */
+function sprite(text: string, o: { color: string; background: string; font: string }, dpr: number, ctx: CanvasRenderingContext2D): { canvas: HTMLCanvasElement; w: number } | null {
+  const key = `${dpr}|${o.font}|${o.color}|${o.background}|${text}`;
+  const hit = sprites.get(key);
+  if (hit) return hit;
+  ctx.font = o.font;
+  const w = ctx.measureText(text).width + 8;
+  const cw = Math.ceil(w * dpr), ch = Math.ceil(18 * dpr);
+  const canvas = (ctx.canvas.ownerDocument ?? document).createElement("canvas");
+  canvas.width = cw;
+  canvas.height = ch;
+  const c = canvas.getContext("2d");
+  if (!c) return null;
+  c.setTransform(dpr, 0, 0, dpr, 0, 0);
+  c.globalAlpha = 0.85;
+  c.fillStyle = o.background;
+  c.beginPath();
+  c.roundRect(0, 0, w, 18, 4);
+  c.fill();
+  c.globalAlpha = 1;
+  c.font = o.font;
+  c.fillStyle = o.color;
+  c.textAlign = "center";
+  c.textBaseline = "middle";
+  c.fillText(text, w / 2, 9.5);
+  const s = { canvas, w };
+  if (sprites.size >= SPRITES) sprites.delete(sprites.keys().next().value!);
+  sprites.set(key, s);
+  return s;
+}
+
+/**
+ * Text next to a world point, on a background pill so it reads over curves and grid. Each
+ * pill is drawn once into a small canvas and copied after that: shaping text costs more than
+ * copying its pixels, and a drag redraws the same labels every frame.
+ */
 export function drawLabel(
   ctx: CanvasRenderingContext2D,
   vp: Viewport,
@@ -161,25 +259,11 @@ export function drawLabel(
   text: string,
   o: { color: string; background: string; font: string; dx?: number; dy?: number },
 ): void {
-  screenTransform(ctx, vp);
   const [sx, sy] = toScreen(vp, q[0]!, q[1]!);
-  ctx.font = o.font;
-  const wk = `${o.font}|${text}`;
-  let tw = widths.get(wk);
-  if (tw === undefined) {
-    tw = ctx.measureText(text).width;
-    if (widths.size < 512) widths.set(wk, tw);
-  }
-  const w = tw + 8;
-  const x = sx + (o.dx ?? 0) - w / 2, y = sy + (o.dy ?? 0) - 9;
-  ctx.globalAlpha = 0.85;
-  ctx.fillStyle = o.background;
-  ctx.beginPath();
-  ctx.roundRect(x, y, w, 18, 4);
-  ctx.fill();
-  ctx.globalAlpha = 1;
-  ctx.fillStyle = o.color;
-  ctx.textAlign = "center";
-  ctx.textBaseline = "middle";
-  ctx.fillText(text, x + w / 2, y + 9.5);
+  const sp = sprite(text, o, vp.dpr, ctx);
+  if (!sp) return;
+  // Whole device pixels, so that the copy is as sharp as the original.
+  const x = Math.round((sx + (o.dx ?? 0) - sp.w / 2) * vp.dpr), y = Math.round((sy + (o.dy ?? 0) - 9) * vp.dpr);
+  ctx.setTransform(1, 0, 0, 1, 0, 0);
+  ctx.drawImage(sp.canvas, x, y);
 }

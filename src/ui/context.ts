@@ -2,6 +2,7 @@
 import type { PolyCurve } from "../lib/polynomial.js";
 import type { Palette } from "../render/palette.js";
 import type { Viewport } from "../render/viewport.js";
+import type { HandleKind } from "./handles.js";
 import type { Store } from "./store.js";
 
 /** State of the interface that is not part of the scene (never saved, never undone). */
@@ -10,8 +11,19 @@ export interface UiState {
   highlight: number;
   /** Parameter under the pointer in the plot, or null. */
   hoverT: number | null;
-  /** While a control is dragged: the curves as they were when the drag started (for §4.2's highlight). */
-  drag: { before: readonly (PolyCurve | null)[]; compareBefore: PolyCurve | null; point: number; curve: number } | null;
+  /**
+   * While a control is dragged: the curves as they were when the drag started (for §4.2's
+   * highlight), which control of which curve, its kind, and the other curves that share the
+   * points and move with it.
+   */
+  drag: {
+    before: readonly (PolyCurve | null)[];
+    compareBefore: PolyCurve | null;
+    point: number;
+    curve: number;
+    kind: HandleKind;
+    linked: readonly number[];
+  } | null;
   playing: boolean;
   /** Bumped whenever a field above changes, so components can tell. */
   version: number;
@@ -28,8 +40,11 @@ export interface LabContext {
   invalidate(): void;
   /** Changes UI state and schedules a frame. */
   setUi(patch: Partial<Omit<UiState, "version">>): void;
-  /** Marks the start of input handling for the benchmark. */
-  inputMark(): void;
+  /**
+   * Marks the start of input handling for the benchmark; `start` is when the handler began
+   * (performance.now(), default now).
+   */
+  inputMark(start?: number): void;
   /** The main canvas's viewport (for fitting the view, keyboard steps). */
   mainViewport(): Viewport | null;
   /** Fits the view to the scene. */

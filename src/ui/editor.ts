@@ -16,7 +16,7 @@ import { FAMILY_LABELS } from "../state/scene.js";
 import { drawComb } from "../render/comb.js";
 import { casteljauLevels, deBoorLevels, drawLevels } from "../render/construction.js";
 import { jointLabels, drawJointLabels } from "../render/continuity.js";
-import { drawArrow, drawCurve, drawPoints, drawPolyline, drawRing, drawSegments } from "../render/curves.js";
+import { drawArrow, drawCurve, drawCurvePieces, drawPoints, drawPolyline, drawRing, drawSegments } from "../render/curves.js";
 import { drawGrid } from "../render/grid.js";
 import { changedSegments } from "../render/locality.js";
 import { controlColor, curveColor, type Palette } from "../render/palette.js";
@@ -34,6 +34,24 @@ type Gesture =
   | { kind: "pinch"; d0: number; mid: Vec; view: Scene["view"] };
 
 let dragCount = 0;
+
+/** A frame split into a cached layer and what a drag moves (see Editor#split). */
+interface Split {
+  readonly ci: number;
+  /** The dragged control point. */
+  readonly point: number;
+  /** 1 for each segment that changed since the drag began. */
+  readonly segs: Uint8Array;
+  readonly changed: readonly number[];
+}
+type Pass = "all" | "static" | "dynamic";
+/** A curve as an editor shows it: its index, state, last good build and entry. */
+interface Item {
+  readonly ci: number;
+  readonly state: CurveState;
+  readonly good: Good | null;
+  readonly entry: Entry | null;
+}
 
 /** Whether a curve closes on itself (its polygon is drawn closed, its seam gets a continuity label). */
 export function isClosed(c: CurveState): boolean {
@@ -129,6 +147,12 @@ export class Editor {
     return this.#sized;
   }
 
+  #drawn = 0;
+  /** How many curves the last update drew on a canvas of real size (for the benchmark's marks). */
+  get drawnCurves(): number {
+    return this.#drawn;
+  }
+
   viewport(scene: Scene = this.#app.store.scene): Viewport {
     return { x: scene.view.x, y: scene.view.y, zoom: scene.view.zoom, width: this.#w, height: this.#h, dpr: this.#dpr };
   }
@@ -136,7 +160,7 @@ export class Editor {
   // ——— What this editor shows ———
 
   /** [curve index, state, good build] for each curve drawn here. */
-  #curves(scene: Scene): { ci: number; state: CurveState; good: Good | null; entry: Entry | null }[] {
+  #curves(scene: Scene): Item[] {
     const entries = this.#app.store.entries();
     if (this.#mode === "main") return entries.map((e, ci) => ({ ci, state: e.state, good: e.good, entry: e }));
     const sel = scene.curves[scene.selected];
@@ -183,68 +207,55 @@ export class Editor {
       this.#dprSeen = globalThis.devicePixelRatio || 1;
       this.#measure();
     }
+    this.#drawn = 0;
     if (!this.#sized) return;
     const ctx = this.#ctx;
     const vp = this.viewport(scene);
     const pal = this.#app.palette();
     const ui = this.#app.ui;
-    this.#grid(ctx, vp, pal);
     // The view, for scripts and tests that map world units to the page.
     const zs = String(vp.zoom);
     if (this.canvas.dataset.zoom !== zs) this.canvas.dataset.zoom = zs;
     const list = this.#curves(scene);
     const sel = scene.selected;
-    const selState = scene.curves[sel];
-    // The other curves first, the selected one on top.
-    const order = list.filter((c) => c.ci !== sel).concat(list.filter((c) => c.ci === sel));
+    const selItem = list.find((c) => c.ci === sel) ?? null;
+    // §4.2: while a point is dragged, the segments that changed since the drag began.
+    const changed = new Map<number, number[]>();
+    if (ui.drag) {
+      for (const { ci, good } of list) {
+        const before = this.#mode === "compare" ? ui.drag.compareBefore : ui.drag.before[ci] ?? null;
+        if (good && before && before !== good.curve) changed.set(ci, changedSegments(before, good.curve));
+      }
+    }
+    const split = this.#split(scene, selItem, changed.get(sel) ?? null);
+    if (split) {
+      // What the drag cannot change is drawn once into a layer, then copied; only the moved
+      // point's edges, segments, joints and handles are drawn each frame.
+      const layer = this.#staticLayer(scene, vp, pal, list, split);
+      ctx.setTransform(1, 0, 0, 1, 0, 0);
+      ctx.drawImage(layer, 0, 0);
+      this.#paint(ctx, vp, scene, pal, list, changed, split, "dynamic");
+    } else {
+      this.#grid(ctx, vp, pal);
+      this.#paint(ctx, vp, scene, pal, list, changed, null, "all");
+    }
+    if (vp.width > 1 && vp.height > 1) this.#drawn = list.filter((c) => c.state.visible && c.good).length;
+
     let hud = "";
+    const ch = changed.get(sel);
+    if (ch && selItem?.good && ui.drag) {
+      const total = selItem.good.curve.segments;
+      hud = `Moving point ${ui.drag.point + 1} changed ${ch.length} of ${total} segment${total === 1 ? "" : "s"}`;
+    }
     const jointText: string[] = [];
-    for (const { ci, state, good, entry } of order) {
-      if (!state.visible) continue;
-      const isSel = ci === sel;
-      const color = curveColor(pal, ci, state.color);
-      const ok = entry?.built.ok ?? false;
-      // The lab's derivative controls are vectors, not positions: they are not on the polygon.
-      const poly = state.family === "constraints" ? state.points.filter((_, i) => !labVectors(state)[i]) : state.points;
-      if (scene.show.polygon && (isSel || this.#mode === "compare")) {
-        drawPolyline(ctx, vp, poly, { color: pal.polygon, width: 1.25, dash: [6, 4] }, isClosed(state));
-        if (good && good.phantoms.length && ok) this.#phantoms(ctx, vp, state, good, pal);
-      } else if (scene.show.polygon && list.length > 1) {
-        drawPolyline(ctx, vp, poly, { color, width: 1, dash: [3, 5], alpha: 0.35 }, isClosed(state));
-      }
-      if (!good) continue;
-      // §4.2: while a point is dragged, the segments that changed since the drag began.
-      const before = ui.drag ? (this.#mode === "compare" ? ui.drag.compareBefore : ui.drag.before[ci] ?? null) : null;
-      if (before && before !== good.curve) {
-        const changed = changedSegments(before, good.curve);
-        drawSegments(ctx, vp, good.curve, changed, { color: pal.change, width: 9, alpha: 0.45 });
-        if (isSel) {
-          const total = good.curve.segments;
-          hud = `Moving point ${ui.drag!.point + 1} changed ${changed.length} of ${total} segment${total === 1 ? "" : "s"}`;
-        }
-      }
-      if (scene.show.comb) drawComb(ctx, vp, good.curve, 24, 1, pal.comb);
-      drawCurve(ctx, vp, good.curve, { color, width: isSel ? 3 : 2.25, ...(ok ? {} : { dash: [8, 6] }) });
-      if (scene.show.ticks && isSel) drawTicks(ctx, vp, good.curve, Math.min(48, Math.max(12, 4 * good.curve.segments)), pal);
-      // Other curves are labelled when they have one or two joints (Figure 2) and do not share
-      // the selected curve's points (their labels would sit on top of each other).
-      const labelled = isSel || ((!selState || !samePoints(state.points, selState.points)) && good.curve.joints.length <= 4);
-      if (scene.show.continuity && labelled && ok) {
+    if (scene.show.continuity) {
+      for (const { ci, state, good, entry } of list) {
+        if (!state.visible || !good || !(entry?.built.ok ?? false) || !this.#labelled(ci, state, good, scene)) continue;
         const labels = jointLabels(good.curve, isClosed(state));
-        drawJointLabels(ctx, vp, labels, color, pal);
         if (labels.length) jointText.push(`Curve ${ci + 1} joints: ${labels.map((l) => `t = ${Number(l.t.toPrecision(6))} ${l.text}`).join("; ")}.`);
       }
-      if (!isSel && this.#mode === "main") drawPoints(ctx, vp, state.points, { fill: () => color, outline: pal.background, radius: 3.5, hollow: true });
     }
-    if (selState?.visible) this.#drawSelected(ctx, vp, scene, pal, list.find((c) => c.ci === sel) ?? null);
-    // The moving point on every other visible curve, at the same fraction of its domain.
-    for (const { ci, state, good } of list) {
-      if (ci === sel || !state.visible || !good) continue;
-      const [a, b] = good.curve.domain;
-      const p = good.curve.point(a + scene.t * (b - a));
-      drawPoints(ctx, vp, [p], { fill: () => curveColor(pal, ci, state.color), outline: pal.background, radius: 4.5 });
-    }
-    const e = list.find((c) => c.ci === sel)?.entry;
+    const e = selItem?.entry;
     if (!hud && e && !e.built.ok) hud = e.good ? "The last valid curve is shown (dashed): see the message by the curve settings" : "This curve cannot be drawn yet: see the message by the curve settings";
     setText(this.#joints, jointText.sort().join(" "));
     setText(this.#hud, hud);
@@ -252,6 +263,134 @@ export class Editor {
     if (this.#title) setText(this.#title, scene.compare ? `Same points as ${FAMILY_LABELS[scene.compare]}` : "");
     this.#drawLegend(scene);
     this.#overlay?.update(scene, this.#handles(scene), vp);
+  }
+
+  /**
+   * Other curves are labelled when they have one or two joints (Figure 2) and do not share
+   * the selected curve's points (their labels would sit on top of each other).
+   */
+  #labelled(ci: number, state: CurveState, good: Good, scene: Scene): boolean {
+    const selState = scene.curves[scene.selected];
+    return ci === scene.selected || ((!selState || !samePoints(state.points, selState.points)) && good.curve.joints.length <= 4);
+  }
+
+  /**
+   * The split of a frame into what a drag can change and what it cannot, or null to draw
+   * everything. It applies to a drag of one control point of the selected curve (no linked
+   * curves, no vector handles, cubic or lower, no ticks or comb, which depend on the whole
+   * curve): the edges at the point, the segments that changed since the drag began and the
+   * joints between them move; nothing else does.
+   */
+  #split(scene: Scene, item: Item | null, changed: readonly number[] | null): Split | null {
+    const drag = this.#app.ui.drag;
+    if (this.#mode !== "main" || !drag || !item || !item.good || !changed || drag.kind !== "point" || drag.linked.length) return null;
+    const { state, good, entry } = item;
+    if (drag.curve !== item.ci || !state.visible || !(entry?.built.ok ?? false) || state.family === "constraints") return null;
+    if (scene.show.comb || scene.show.ticks || good.curve.degree > 3) return null;
+    if (this.#handles(scene).some((hd) => hd.anchor)) return null;
+    const n = good.curve.segments;
+    const segs = new Uint8Array(n);
+    for (const s of changed) segs[s] = 1;
+    return { ci: item.ci, point: drag.point, segs, changed };
+  }
+
+  #layer: HTMLCanvasElement | null = null;
+  #layerKey: unknown[] = [];
+
+  /** The layer of everything the split's drag leaves alone, redrawn only when its key changes. */
+  #staticLayer(scene: Scene, vp: Viewport, pal: Palette, list: readonly Item[], split: Split): HTMLCanvasElement {
+    const item = list.find((c) => c.ci === split.ci)!;
+    const st = item.state;
+    const key: unknown[] = [
+      vp.x, vp.y, vp.zoom, vp.width, vp.height, vp.dpr, pal, scene.show, scene.selected, scene.t, scene.curves.length,
+      split.ci, split.point, this.#app.ui.drag!.before[split.ci], st.family, st.color, st.points.length, item.good!.curve.segments,
+      split.changed.length, ...split.changed,
+    ];
+    for (const c of list) if (c.ci !== split.ci) key.push(c.state, c.good?.curve);
+    const layer = (this.#layer ??= document.createElement("canvas"));
+    if (key.length !== this.#layerKey.length || !key.every((k, i) => k === this.#layerKey[i])) {
+      this.#layerKey = key;
+      if (layer.width !== this.canvas.width || layer.height !== this.canvas.height) {
+        layer.width = this.canvas.width;
+        layer.height = this.canvas.height;
+      }
+      const lc = layer.getContext("2d")!;
+      this.#grid(lc, vp, pal);
+      this.#paint(lc, vp, scene, pal, list, new Map(), split, "static");
+    }
+    return layer;
+  }
+
+  /**
+   * Draws the curves: everything ("all"), or with a split only what the drag leaves alone
+   * ("static") or only what it moves ("dynamic"), in the same order.
+   */
+  #paint(
+    ctx: CanvasRenderingContext2D,
+    vp: Viewport,
+    scene: Scene,
+    pal: Palette,
+    list: readonly Item[],
+    changed: ReadonlyMap<number, readonly number[]>,
+    split: Split | null,
+    pass: Pass,
+  ): void {
+    const sel = scene.selected;
+    const selState = scene.curves[sel];
+    // In a split, curves other than the dragged one belong to the static layer.
+    const whole = (ci: number) => !split || (ci !== split.ci ? pass === "static" : false);
+    const mine = (ci: number) => split !== null && ci === split.ci;
+    const dyn = pass !== "static";
+    const movedEdge = split ? (i: number, n: number) => i === split.point || (i + 1) % n === split.point : () => false;
+    // The other curves first, the selected one on top.
+    const order = list.filter((c) => c.ci !== sel).concat(list.filter((c) => c.ci === sel));
+    for (const { ci, state, good, entry } of order) {
+      if (!state.visible) continue;
+      if (!whole(ci) && !mine(ci)) continue;
+      const isSel = ci === sel;
+      const color = curveColor(pal, ci, state.color);
+      const ok = entry?.built.ok ?? false;
+      const closed = isClosed(state);
+      // The lab's derivative controls are vectors, not positions: they are not on the polygon.
+      const poly = state.family === "constraints" ? state.points.filter((_, i) => !labVectors(state)[i]) : state.points;
+      const edges = mine(ci) ? (i: number) => movedEdge(i, poly.length) === (pass === "dynamic") : null;
+      if (scene.show.polygon && (isSel || this.#mode === "compare")) {
+        drawPolyline(ctx, vp, poly, { color: pal.polygon, width: 1.25, dash: [6, 4] }, closed, edges);
+        if (dyn && good && good.phantoms.length && ok) this.#phantoms(ctx, vp, state, good, pal);
+      } else if (scene.show.polygon && list.length > 1) {
+        drawPolyline(ctx, vp, poly, { color, width: 1, dash: [3, 5], alpha: 0.35 }, closed, edges);
+      }
+      if (!good) continue;
+      const ch = changed.get(ci);
+      if (dyn && ch) drawSegments(ctx, vp, good.curve, ch, { color: pal.change, width: 9, alpha: 0.45 });
+      if (scene.show.comb) drawComb(ctx, vp, good.curve, 24, 1, pal.comb);
+      const stroke = { color, width: isSel ? 3 : 2.25, ...(ok ? {} : { dash: [8, 6] }) };
+      if (mine(ci)) drawCurvePieces(ctx, vp, good.curve, (s) => (split!.segs[s] === 1) === (pass === "dynamic"), stroke);
+      else drawCurve(ctx, vp, good.curve, stroke);
+      if (scene.show.ticks && isSel) drawTicks(ctx, vp, good.curve, Math.min(48, Math.max(12, 4 * good.curve.segments)), pal);
+      if (scene.show.continuity && ok && this.#labelled(ci, state, good, scene)) {
+        let labels = jointLabels(good.curve, closed);
+        if (mine(ci) && labels.length) {
+          // A joint moves with the segments on either side of it.
+          const n = good.curve.segments, from = closed ? 0 : 1;
+          labels = labels.filter((_, k) => {
+            const j = from + k;
+            const moving = split!.segs[j === 0 ? n - 1 : j - 1] === 1 || split!.segs[j % n] === 1;
+            return moving === (pass === "dynamic");
+          });
+        }
+        drawJointLabels(ctx, vp, labels, color, pal);
+      }
+      if (!isSel && this.#mode === "main") drawPoints(ctx, vp, state.points, { fill: () => color, outline: pal.background, radius: 3.5, hollow: true });
+    }
+    if (selState?.visible && (whole(sel) || mine(sel))) this.#drawSelected(ctx, vp, scene, pal, list.find((c) => c.ci === sel) ?? null, split, pass);
+    // The moving point on every other visible curve, at the same fraction of its domain.
+    for (const { ci, state, good } of list) {
+      if (ci === sel || !state.visible || !good || !whole(ci)) continue;
+      const [a, b] = good.curve.domain;
+      const p = good.curve.point(a + scene.t * (b - a));
+      drawPoints(ctx, vp, [p], { fill: () => curveColor(pal, ci, state.color), outline: pal.background, radius: 4.5 });
+    }
   }
 
   #gridLayer: HTMLCanvasElement | null = null;
@@ -303,13 +442,22 @@ export class Editor {
     drawPoints(ctx, vp, good.phantoms, { fill: () => pal.muted, outline: pal.background, radius: 4, hollow: true });
   }
 
-  #drawSelected(ctx: CanvasRenderingContext2D, vp: Viewport, scene: Scene, pal: Palette, item: { state: CurveState; good: Good | null; entry: Entry | null } | null): void {
+  #drawSelected(
+    ctx: CanvasRenderingContext2D,
+    vp: Viewport,
+    scene: Scene,
+    pal: Palette,
+    item: { state: CurveState; good: Good | null; entry: Entry | null } | null,
+    split: Split | null = null,
+    pass: Pass = "all",
+  ): void {
     if (!item) return;
     const { state, good, entry } = item;
     const ok = entry?.built.ok ?? false;
     const curve = good?.curve ?? null;
+    const dyn = pass !== "static";
     const t = curve ? curve.domain[0] + scene.t * (curve.domain[1] - curve.domain[0]) : 0;
-    if (scene.show.construction && curve && ok) {
+    if (dyn && scene.show.construction && curve && ok) {
       const levels = this.#construction(state, good!, t);
       if (levels) drawLevels(ctx, vp, levels, pal);
     }
@@ -317,16 +465,18 @@ export class Editor {
     const ui = this.#app.ui;
     const touch = [...this.#pointers.values()].some((p) => p.type !== "mouse");
     const r = touch ? 7 : 6;
-    // Vector handles: arrows from their anchor to the tip.
+    // Vector handles: arrows from their anchor to the tip (never in a split).
     for (const hd of handles) {
       if (!hd.anchor) continue;
       drawArrow(ctx, vp, hd.anchor, hd.pos, { color: controlColor(pal, hd.index), width: 2, dash: hd.kind === "acceleration" ? [2, 3] : [] }, 10);
     }
     const tips = handles.filter((hd) => hd.anchor);
     if (tips.length) drawPoints(ctx, vp, tips.map((hd) => hd.pos), { fill: (i) => controlColor(pal, tips[i]!.index), outline: pal.background, radius: r - 1.5, hollow: false });
-    const pts = handles.filter((hd) => !hd.anchor || hd.kind === "vector");
-    const points = pts.filter((hd) => hd.kind === "point");
+    // In a split, the dragged point is drawn each frame and the others once.
+    const inPass = (hd: Handle) => !split || (hd.index === split.point) === (pass === "dynamic");
+    const points = handles.filter((hd) => hd.kind === "point" && inPass(hd));
     drawPoints(ctx, vp, points.map((hd) => hd.pos), { fill: (i) => controlColor(pal, points[i]!.index), outline: pal.background, radius: r });
+    if (!dyn) return;
     const focusPi = scene.selectedPoint;
     for (const hd of handles) {
       if (hd.input === ui.highlight && ui.highlight >= 0) drawRing(ctx, vp, hd.pos, r + 5, controlColor(pal, hd.index), 3);
@@ -486,7 +636,7 @@ export class Editor {
       store.replace(select(scene, ci, handle.kind === "tangent" || handle.kind === "point" || handle.kind === "vector" ? handle.index : scene.selectedPoint));
       const entries = store.entries();
       this.#app.setUi({
-        drag: { before: entries.map((en) => en.good?.curve ?? null), compareBefore: store.compare()?.good?.curve ?? null, point: handle.index, curve: ci },
+        drag: { before: entries.map((en) => en.good?.curve ?? null), compareBefore: store.compare()?.good?.curve ?? null, point: handle.index, curve: ci, kind: handle.kind, linked },
         highlight: handle.input,
       });
       this.#gesture = { kind: "drag", id: e.pointerId, ci, handle, grab: [handle.pos[0] - wx, handle.pos[1] - wy], linked, key: `drag:${++dragCount}` };
@@ -497,6 +647,7 @@ export class Editor {
   }
 
   #move(e: PointerEvent): void {
+    const start = performance.now();
     const [sx, sy] = this.#local(e);
     const p = this.#pointers.get(e.pointerId);
     if (p) {
@@ -511,12 +662,12 @@ export class Editor {
       const input = hit && hit.ci === store.scene.selected ? hit.handle.input : -1;
       this.canvas.classList.toggle("is-grab", hit !== null);
       if (input !== this.#app.ui.highlight && this.#app.ui.hoverT === null) {
-        this.#app.inputMark();
+        this.#app.inputMark(start);
         this.#app.setUi({ highlight: input });
       }
       return;
     }
-    this.#app.inputMark();
+    this.#app.inputMark(start);
     if (g.kind === "pinch") {
       const pts = [...this.#pointers.values()];
       if (pts.length < 2) return;
@@ -555,11 +706,12 @@ export class Editor {
   }
 
   #up(e: PointerEvent, cancelled: boolean): void {
+    const start = performance.now();
     this.#pointers.delete(e.pointerId);
     const g = this.#gesture;
     this.canvas.classList.remove("is-panning");
     if (!g) return;
-    this.#app.inputMark();
+    this.#app.inputMark(start);
     if (g.kind === "pinch") {
       if (this.#pointers.size < 2) this.#gesture = null;
       return;
@@ -594,6 +746,7 @@ export class Editor {
   }
 
   #key(e: KeyboardEvent): void {
+    const start = performance.now();
     const store = this.#app.store;
     const vp = this.viewport();
     const step = (e.shiftKey ? 160 : 40) / vp.zoom;
@@ -610,7 +763,7 @@ export class Editor {
       default: return;
     }
     e.preventDefault();
-    this.#app.inputMark();
+    this.#app.inputMark(start);
     store.replace(setView(store.scene, next));
   }
 }

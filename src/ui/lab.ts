@@ -14,7 +14,7 @@ import type { Palette } from "../render/palette.js";
 import { BlendingPanel } from "./blending-panel.js";
 import type { LabContext, UiState } from "./context.js";
 import { CurvePanel } from "./curve-panel.js";
-import { h } from "./dom.js";
+import { h, setAttr } from "./dom.js";
 import { Editor } from "./editor.js";
 import { curveHandles } from "./handles.js";
 import { KnotLine } from "./knot-line.js";
@@ -56,6 +56,11 @@ export function defaultScene(): Scene {
 }
 
 let sheet: CSSStyleSheet | null = null;
+/** Numbers the mounts, so that marks from several labs on one page can be told apart. */
+let labCount = 0;
+/** Marks written since the last clearing, for all labs of the page, and the most kept. */
+let marks = 0;
+const MARKS = 10_000;
 function adoptStyles(root: HTMLElement | ShadowRoot): () => void {
   sheet ??= (() => {
     const s = new CSSStyleSheet();
@@ -80,7 +85,13 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
   const ui: UiState = { highlight: -1, hoverT: null, drag: null, playing: false, version: 0 };
   let palette: Palette | null = null;
   let raf = 0;
+  // The benchmark's measure (docs/performance.md): the JavaScript time of the input handlers
+  // since the last frame, plus the frame's own drawing time, without the idle wait between.
   let inputOpen = false;
+  let handlerMs = 0;
+  let inputStart = 0;
+  let handlerOpen = false;
+  const labId = ++labCount;
   let notified: Scene | null = null;
   let pendingFocus: string | null = null;
   // Fitting waits until the layout has settled (panels and notes change the canvas's size in
@@ -102,11 +113,21 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
       ui.version++;
       invalidate();
     },
-    inputMark() {
-      // One mark per frame: the first input after the last drawing starts the measurement.
+    inputMark(start = performance.now()) {
+      // One measurement per frame, from the first input after the last drawing. The input
+      // mark itself is written with the drawn one, so that writing it costs the handler nothing.
       if (!inputOpen) {
         inputOpen = true;
-        performance.mark("curvelab:input");
+        inputStart = start;
+        handlerMs = 0;
+      }
+      // The handler's time ends when its listener returns: the first microtask after it.
+      if (!handlerOpen) {
+        handlerOpen = true;
+        queueMicrotask(() => {
+          handlerOpen = false;
+          handlerMs += performance.now() - start;
+        });
       }
       invalidate();
     },
@@ -211,51 +232,80 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
     store.replace(setView(store.scene, fitView(positions(store.scene), vp.width, vp.height)));
   }
 
+  // The parts of a frame, in drawing order. The first frame draws only the bar, the notes and
+  // the stage (canvas, knot line, parameter bar); the side panels follow one frame later, so
+  // that the curve is on screen sooner.
+  let frameScene = store.scene;
+  let showLab = false;
+  const parts: [string, () => void, boolean][] = [
+    ["toolbar", () => toolbar.update(frameScene), true],
+    ["notes", () => notes.update(frameScene), true],
+    ["editor", () => editor.update(frameScene), true],
+    ["compare", () => {
+      compare.el.hidden = !frameScene.compare;
+      if (frameScene.compare) compare.update(frameScene);
+    }, true],
+    ["knots", () => knots.update(frameScene), true],
+    ["param", () => param.update(frameScene), true],
+    ["curve", () => curvePanel.update(frameScene), false],
+    ["lab", () => lab.update(frameScene, showLab), false],
+    ["blending", () => blending.update(frameScene, allowed.has("blending") && frameScene.panels.includes("blending")), false],
+    ["matrix", () => matrix.update(frameScene, allowed.has("matrix") && frameScene.panels.includes("matrix")), false],
+    ["toggles", () => {
+      for (const [p, b] of panelToggles) setAttr(b, "aria-pressed", String(p === "lab" ? showLab : frameScene.panels.includes(p)));
+    }, false],
+  ];
+  let firstFrame = true;
+
   function frame(): void {
+    const start = performance.now();
     raf = 0;
-    const scene = store.scene;
+    const scene = (frameScene = store.scene);
     const c = scene.curves[scene.selected];
-    const showLab = allowed.has("lab") && (scene.panels.includes("lab") || c?.family === "constraints");
-    const parts: [string, () => void][] = [
-      ["toolbar", () => toolbar.update(scene)],
-      ["notes", () => notes.update(scene)],
-      ["editor", () => editor.update(scene)],
-      ["compare", () => {
-        compare.el.hidden = !scene.compare;
-        if (scene.compare) compare.update(scene);
-      }],
-      ["knots", () => knots.update(scene)],
-      ["param", () => param.update(scene)],
-      ["curve", () => curvePanel.update(scene)],
-      ["lab", () => lab.update(scene, showLab)],
-      ["blending", () => blending.update(scene, allowed.has("blending") && scene.panels.includes("blending"))],
-      ["matrix", () => matrix.update(scene, allowed.has("matrix") && scene.panels.includes("matrix"))],
-      ["toggles", () => {
-        for (const [p, b] of panelToggles) b.setAttribute("aria-pressed", String(p === "lab" ? showLab : scene.panels.includes(p)));
-      }],
-    ];
-    for (const [name, run] of parts) {
+    showLab = allowed.has("lab") && (scene.panels.includes("lab") || c?.family === "constraints");
+    const first = firstFrame;
+    firstFrame = false;
+    const partMs: Record<string, number> = {};
+    for (const [name, run, early] of parts) {
+      if (first && !early) continue;
+      const t0 = performance.now();
       try {
         run();
       } catch (e) {
         // A drawing bug must not take the rest of the app down with it.
         console.error(`curvelab: ${name} failed to update`, e);
       }
+      partMs[name] = performance.now() - t0;
     }
+    if (first) invalidate();
     if (fitIn > 0 && editor.sized) {
       fitIn--;
       if (fitIn === 0) fit();
       else invalidate();
     }
-    performance.mark("curvelab:drawn");
-    inputOpen = false;
-    app.dataset.ready = "true";
+    // Ready once everything has been drawn once.
+    if (!first) app.dataset.ready = "true";
     if (pendingFocus) {
       const name = pendingFocus;
       pendingFocus = null;
       const b = [...app.querySelectorAll<HTMLButtonElement>("button.cl-pt")].find((x) => x.getAttribute("aria-label") === name);
       b?.focus();
     }
+    const end = performance.now();
+    const input = inputOpen ? handlerMs : 0;
+    // The browser keeps every mark until it is cleared: a lab that animates for minutes
+    // would otherwise pile them up.
+    if ((marks += 2) > MARKS) {
+      marks = 0;
+      performance.clearMarks("curvelab:input");
+      performance.clearMarks("curvelab:drawn");
+    }
+    if (inputOpen) performance.mark("curvelab:input", { startTime: inputStart, detail: { lab: labId } });
+    performance.mark("curvelab:drawn", {
+      startTime: end,
+      detail: { parts: partMs, lab: labId, handler: input, frame: end - start, js: input + end - start, curves: editor.drawnCurves },
+    });
+    inputOpen = false;
     if (scene !== notified) {
       notified = scene;
       options.onChange?.(scene);

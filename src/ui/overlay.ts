@@ -144,6 +144,7 @@ export class PointOverlay {
   }
 
   #key(e: KeyboardEvent): void {
+    const start = performance.now();
     if (this.#app.readonly) return;
     const t = this.#target(e);
     if (!t) return;
@@ -210,6 +211,6 @@ export class PointOverlay {
     }
     e.preventDefault();
     e.stopPropagation();
-    this.#app.inputMark();
+    this.#app.inputMark(start);
   }
 }
