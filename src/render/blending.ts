@@ -4,8 +4,8 @@
  *
  * The functions are read from the same per-segment basis matrices the evaluator uses
  * (column i of segment s's matrix is the polynomial that multiplies control window[i]),
- * sampled at about three pixels per sample, so the cost follows the plot's width and not the
- * number of control points. Families without per-segment windows (the global natural
+ * sampled at about three pixels per sample and never finer than a pixel, so the cost follows
+ * the plot's width (down to one sample per segment when segments are narrower than a pixel). Families without per-segment windows (the global natural
  * spline, the natural chain) are sampled through `curve.weights(t)`. For B-splines the plot
  * can extend over the whole knot range, as the tutorial's figures do, with the functions
  * outside the domain from the library's Cox–de Boor `bsplineBasis`.
@@ -78,7 +78,12 @@ export function blendingData(curve: PolyCurve, pixels: number, extent: BSplineEx
   const x0 = knots ? Math.min(knots[0]!, d0) : d0;
   const x1 = knots ? Math.max(knots[knots.length - 1]!, d1) : d1;
   const perUnit = Math.max(1, pixels) / Math.max(x1 - x0, 1e-12);
-  const samplesFor = (w: number) => Math.min(48, Math.max(curve.degree <= 1 ? 1 : 4, Math.ceil((w * perUnit) / 3)));
+  // About one sample per three pixels, at least four per curved segment, but never more
+  // samples than a segment has pixels: a 1000-point B-spline's sub-pixel spans get one each.
+  const samplesFor = (w: number) => {
+    const px = w * perUnit;
+    return Math.min(48, Math.max(curve.degree <= 1 ? 1 : Math.min(4, Math.ceil(px)), Math.ceil(px / 3)));
+  };
   const rb = new RunBuilder();
 
   const extended = (a: number, b: number) => {

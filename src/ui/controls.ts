@@ -1,5 +1,5 @@
 /** Labelled form controls shared by the panels: every control has a visible <label>. */
-import { h, nextId, num } from "./dom.js";
+import { h, nextId, num, setText } from "./dom.js";
 
 export interface Slider {
   readonly el: HTMLElement;
@@ -15,7 +15,7 @@ export function slider(label: string, o: { min: number; max: number; step: numbe
   const id = nextId("cl-s");
   const out = h("output", { class: "cl-out", for: id });
   const input = h("input", { type: "range", id, min: o.min, max: o.max, step: o.step, value: String(o.value) });
-  const show = (v: number) => (out.textContent = num(v, o.digits ?? 2));
+  const show = (v: number) => setText(out, num(v, o.digits ?? 2));
   show(o.value);
   input.addEventListener("input", () => {
     const v = Number(input.value);

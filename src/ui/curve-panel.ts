@@ -52,6 +52,7 @@ export class CurvePanel {
   readonly #error: HTMLElement;
   #sig = "";
   #sync: ((c: CurveState, s: Scene) => void)[] = [];
+  #synced: { c: CurveState; sp: number } | null = null;
   #seq = 0;
 
   constructor(app: LabContext) {
@@ -68,11 +69,18 @@ export class CurvePanel {
     const c = scene.curves[ci];
     if (!c) return;
     const sig = `${ci}|${c.family}|${c.points.length}|${c.bsplineEnds === "custom"}|${scene.curves.length}|${c.family === "kochanekBartels" ? scene.selectedPoint : ""}|${this.#app.readonly}`;
+    let fresh = false;
     if (sig !== this.#sig) {
       this.#sig = sig;
       this.#build(scene, ci, c);
+      fresh = true;
     }
-    for (const f of this.#sync) f(c, scene);
+    // A drag moves points, which no control shows: the controls are synced when a setting changed.
+    const last = this.#synced;
+    if (fresh || !last || last.sp !== scene.selectedPoint || !sameSettings(last.c, c)) {
+      for (const f of this.#sync) f(c, scene);
+      this.#synced = { c, sp: scene.selectedPoint };
+    }
     setText(this.#heading, `Curve ${ci + 1}`);
     const e = this.#app.store.entries()[ci];
     const msg = e && !e.built.ok ? e.built.error : "";
@@ -217,6 +225,14 @@ export class CurvePanel {
     rows.push(this.#error);
     this.#body.replaceChildren(...rows.filter((r): r is HTMLElement => r !== null));
   }
+}
+
+/** Whether two states of a curve differ at most in where their points are. */
+function sameSettings(a: CurveState, b: CurveState): boolean {
+  if (a === b) return true;
+  if (a.points.length !== b.points.length) return false;
+  for (const k of Object.keys(b) as (keyof CurveState)[]) if (k !== "points" && a[k] !== b[k]) return false;
+  return true;
 }
 
 /** A CSS colour as #rrggbb for <input type=color> (which accepts nothing else). */

@@ -40,6 +40,11 @@ export function setText(el: Element, text: string): void {
   if (el.textContent !== text) el.textContent = text;
 }
 
+/** Sets an attribute only when its value changed: a write, even of the same value, is a mutation that observers and the accessibility tree are told about. */
+export function setAttr(el: Element, name: string, value: string): void {
+  if (el.getAttribute(name) !== value) el.setAttribute(name, value);
+}
+
 let uid = 0;
 /** A document-unique id for label/aria links. */
 export const nextId = (prefix: string): string => `${prefix}-${++uid}`;

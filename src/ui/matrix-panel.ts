@@ -24,6 +24,7 @@ class MatrixTable {
   #cells: HTMLTableCellElement[][] = [];
   #rowHeads: HTMLTableCellElement[] = [];
   #colHeads: HTMLTableCellElement[] = [];
+  #colors: string[] = [];
 
   constructor(label: string, cls = "") {
     this.el = h("table", { class: `cl-matrix ${cls}`, "aria-label": label });
@@ -34,6 +35,7 @@ class MatrixTable {
     if (shape !== this.#shape) {
       this.#shape = shape;
       this.#colHeads = cols.map(() => h("th", { scope: "col" }));
+      this.#colors = cols.map(() => "");
       this.#rowHeads = rows.map(() => h("th", { scope: "row" }));
       this.#cells = rows.map(() => cols.map(() => h("td")));
       this.el.replaceChildren(
@@ -44,8 +46,12 @@ class MatrixTable {
     cols.forEach((c, i) => {
       const th = this.#colHeads[i]!;
       setText(th, c);
+      // Compared with what was written, not read back from the style (which reserializes it).
       const color = colColors?.[i] ?? "";
-      if (th.style.borderBottomColor !== color) th.style.borderBottomColor = color;
+      if (this.#colors[i] !== color) {
+        this.#colors[i] = color;
+        th.style.borderBottomColor = color;
+      }
     });
     rows.forEach((r, i) => setText(this.#rowHeads[i]!, r));
     cells.forEach((row, r) => row.forEach((text, i) => setText(this.#cells[r]![i]!, text)));
@@ -118,7 +124,7 @@ export class MatrixPanel {
       this.#key = [];
       return;
     }
-    this.el.classList.remove("is-empty");
+    if (this.el.classList.contains("is-empty")) this.el.classList.remove("is-empty");
     const curve = good.curve;
     const [a, b] = curve.domain;
     const t = a + scene.t * (b - a);

@@ -7,7 +7,7 @@ import { setShow, setT } from "../state/actions.js";
 import { FAMILIES, FAMILY_LABELS, type Family, type Scene, type ShowFlags } from "../state/scene.js";
 import type { LabContext } from "./context.js";
 import { choice, toggle } from "./controls.js";
-import { h, nextId, num, setText } from "./dom.js";
+import { h, nextId, num, setAttr, setText } from "./dom.js";
 
 const SHOW: [keyof ShowFlags, string][] = [
   ["polygon", "Control polygon"],
@@ -83,7 +83,7 @@ export class ParamBar {
     if (document.activeElement !== this.#slider && Number(this.#slider.value) !== scene.t) this.#slider.value = String(scene.t);
     const playing = this.#app.ui.playing;
     setText(this.#play, playing ? "❚❚" : "▶");
-    this.#play.setAttribute("aria-label", playing ? "Pause" : "Play");
+    setAttr(this.#play, "aria-label", playing ? "Pause" : "Play");
     for (const [k, input] of this.#toggles) if (input.checked !== scene.show[k]) input.checked = scene.show[k];
     this.#compare.set(scene.compare ?? "");
     const good = this.#app.store.entries()[scene.selected]?.good;
@@ -93,7 +93,7 @@ export class ParamBar {
       const s = good.curve.locate(t);
       const u = good.curve.local(s, t);
       setText(this.#readout, `t = ${num(t, 3)} (segment ${s + 1}, u = ${num(u, 3)})`);
-      this.#slider.setAttribute("aria-valuetext", `t = ${num(t, 3)}`);
+      setAttr(this.#slider, "aria-valuetext", `t = ${num(t, 3)}`);
     } else setText(this.#readout, "");
   }
 }

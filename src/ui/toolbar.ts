@@ -6,7 +6,7 @@ import { addCurve, select } from "../state/actions.js";
 import { FAMILY_LABELS, LIMITS, type Scene } from "../state/scene.js";
 import { curveColor } from "../render/palette.js";
 import type { LabContext } from "./context.js";
-import { h, setText } from "./dom.js";
+import { h, setAttr, setText } from "./dom.js";
 import { PresetsMenu } from "./presets-menu.js";
 
 export class Toolbar {
@@ -69,11 +69,11 @@ export class Toolbar {
       );
       this.#add.disabled = scene.curves.length >= LIMITS.curves;
     }
-    this.#undo.disabled = !this.#app.store.canUndo;
-    this.#redo.disabled = !this.#app.store.canRedo;
+    if (this.#undo.disabled !== !this.#app.store.canUndo) this.#undo.disabled = !this.#app.store.canUndo;
+    if (this.#redo.disabled !== !this.#app.store.canRedo) this.#redo.disabled = !this.#app.store.canRedo;
     const dark = this.#themeName() === "dark";
     setText(this.#theme, dark ? "Light theme" : "Dark theme");
-    this.#theme.setAttribute("aria-pressed", "false");
-    this.#theme.title = dark ? "Switch to the light theme" : "Switch to the dark theme";
+    setAttr(this.#theme, "aria-pressed", "false");
+    setAttr(this.#theme, "title", dark ? "Switch to the light theme" : "Switch to the dark theme");
   }
 }
