@@ -152,17 +152,34 @@ function spanPieces(pts: readonly (readonly number[])[], d: number, knots: reado
   const n = pts.length;
   const pieces: PieceSpec[] = [];
   // Uniform stretches share one basis matrix: key it by the knot spacings it depends on.
+  // Most spans have exactly the spacings of the span before (uniform knots), so those are
+  // compared as numbers first; only the others pay for a text key.
   const cache = new Map<string, number[][]>();
+  const w = Math.max(0, 2 * d - 2);
+  let prev = new Float64Array(w), cur = new Float64Array(w);
+  let prevBasis: number[][] | null = null;
   for (let j = d - 1; j < n; j++) {
     const h = knots[j + 1]! - knots[j]!;
     if (!(h > 0)) continue; // zero-length span: not a segment
-    let key = "";
-    for (let k = j - d + 2; k <= j + d - 1; k++) key += ((knots[k]! - knots[j]!) / h).toPrecision(15) + ",";
-    let basis = cache.get(key);
-    if (!basis) {
-      basis = spanBasis(knots, d, j);
-      cache.set(key, basis);
+    let same = prevBasis !== null;
+    for (let k = j - d + 2, q = 0; k <= j + d - 1; k++, q++) {
+      cur[q] = (knots[k]! - knots[j]!) / h;
+      if (cur[q] !== prev[q]) same = false;
     }
+    let basis: number[][];
+    if (same) basis = prevBasis!;
+    else {
+      let key = "";
+      for (let q = 0; q < w; q++) key += cur[q]!.toPrecision(15) + ",";
+      let b = cache.get(key);
+      if (!b) {
+        b = spanBasis(knots, d, j);
+        cache.set(key, b);
+      }
+      basis = b;
+    }
+    prevBasis = basis;
+    [prev, cur] = [cur, prev];
     const window = Array.from({ length: d }, (_, r) => j - d + 1 + r);
     const controls = window.map((i) => pts[i]!);
     const piece: PieceSpec = { t0: knots[j]!, t1: knots[j + 1]!, basis, controls, window: window.map((i) => i % inputs) };
