@@ -284,7 +284,7 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
       else invalidate();
     }
     // Ready once everything has been drawn once.
-    if (!first) app.dataset.ready = "true";
+    if (!first && app.dataset.ready !== "true") app.dataset.ready = "true";
     if (pendingFocus) {
       const name = pendingFocus;
       pendingFocus = null;

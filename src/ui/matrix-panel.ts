@@ -128,7 +128,10 @@ export class MatrixPanel {
     const curve = good.curve;
     const [a, b] = curve.domain;
     const t = a + scene.t * (b - a);
-    const key = [curve, t, scene.powerOrder, this.#app.palette()];
+    // Everything shown comes from the segment under the cursor: while a drag moves other
+    // segments (the curve is new, that piece is the same object), nothing here changes.
+    const j = curve.locate(t);
+    const key = [curve.pieces[j], j, curve.segments, t, scene.powerOrder, this.#app.palette(), c.family, c.points.length, inputOffsetKey(c), c.constraints];
     if (key.every((x, i) => x === this.#key[i])) return;
     this.#key = key;
     this.#asc.checked = scene.powerOrder === "ascending";

@@ -3,8 +3,8 @@
  * shown), add a curve, undo and redo, reset the view, and the theme switch.
  */
 import { addCurve, select } from "../state/actions.js";
-import { FAMILY_LABELS, LIMITS, type Scene } from "../state/scene.js";
-import { curveColor } from "../render/palette.js";
+import { FAMILY_LABELS, LIMITS, type CurveState, type Scene } from "../state/scene.js";
+import { curveColor, type Palette } from "../render/palette.js";
 import type { LabContext } from "./context.js";
 import { h, setAttr, setText } from "./dom.js";
 import { PresetsMenu } from "./presets-menu.js";
@@ -18,7 +18,8 @@ export class Toolbar {
   readonly #redo: HTMLButtonElement;
   readonly #add: HTMLButtonElement;
   readonly #theme: HTMLButtonElement;
-  #sig = "";
+  #shown: { pal: Palette; selected: number; curves: readonly CurveState[] } | null = null;
+  #themeFor: Palette | null = null;
 
   constructor(app: LabContext, onTheme: () => void, themeName: () => string) {
     this.#app = app;
@@ -45,9 +46,12 @@ export class Toolbar {
 
   update(scene: Scene): void {
     const pal = this.#app.palette();
-    const sig = `${scene.selected}|${scene.curves.map((c) => `${c.family}:${c.color}:${c.visible}`).join(",")}|${pal.curves[0]}`;
-    if (sig !== this.#sig) {
-      this.#sig = sig;
+    // The chips show each curve's family, colour and visibility: rebuilt only when one changed.
+    const last = this.#shown;
+    const same = last !== null && last.pal === pal && last.selected === scene.selected && last.curves.length === scene.curves.length &&
+      scene.curves.every((c, i) => { const o = last.curves[i]!; return o === c || (o.family === c.family && o.color === c.color && o.visible === c.visible); });
+    if (!same) {
+      this.#shown = { pal, selected: scene.selected, curves: scene.curves };
       const store = this.#app.store;
       this.#chips.replaceChildren(
         ...scene.curves.map((c, i) => {
@@ -71,6 +75,9 @@ export class Toolbar {
     }
     if (this.#undo.disabled !== !this.#app.store.canUndo) this.#undo.disabled = !this.#app.store.canUndo;
     if (this.#redo.disabled !== !this.#app.store.canRedo) this.#redo.disabled = !this.#app.store.canRedo;
+    // A theme change replaces the palette, so the theme button only needs a look when it did.
+    if (pal === this.#themeFor) return;
+    this.#themeFor = pal;
     const dark = this.#themeName() === "dark";
     setText(this.#theme, dark ? "Light theme" : "Dark theme");
     setAttr(this.#theme, "aria-pressed", "false");
