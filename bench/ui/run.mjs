@@ -79,19 +79,28 @@ const md = [
   ...rows.map((r) => `| ${r.join(" | ")} |`),
 ].join("\n");
 const drags = data.scenarios.filter((s) => s.kind === "drag");
-const detail = drags.length
-  ? [
-      "",
-      "Per drag frame, ms (p50 / p95 / max): handlers, frame drawing, and the span from the input mark to the drawn mark (idle wait included):",
-      "",
-      "| Scenario | handlers | drawing | input → drawn |",
-      "|---|---|---|---|",
-      ...drags.map((s) => `| ${s.id} | ${f(s.handler.p50)} / ${f(s.handler.p95)} / ${f(s.handler.max)} | ${f(s.frame.p50)} / ${f(s.frame.p95)} / ${f(s.frame.max)} | ${f(s.latency.p50)} / ${f(s.latency.p95)} / ${f(s.latency.max)} |`),
-    ].join("\n")
-  : "";
+const trio = (x) => `${f(x.p50)} / ${f(x.p95)} / ${f(x.max)}`;
+const detail = [];
+if (drags.length) {
+  detail.push(
+    "",
+    "Drag frames in detail, ms (p50 / p95 / max): the handlers' and the frame's share of the JavaScript time, the span from the input mark to the drawn mark (idle wait included), and the first drag after the scene opened (not counted above):",
+    "",
+    "| Scenario | handlers | drawing | input → drawn | first drag |",
+    "|---|---|---|---|---|",
+    ...drags.map((s) => `| ${s.id} | ${trio(s.handler)} | ${trio(s.frame)} | ${trio(s.latency)} | ${trio(s.firstDrag.js)} (${s.firstDrag.frames} frames) |`),
+  );
+}
+const load = data.scenarios.find((s) => s.kind === "load");
+if (load) {
+  detail.push(
+    "",
+    `First draw in detail, ms after navigation (p50 / p95 / max): script loaded ${trio(load.scriptLoaded)}; DOMContentLoaded ${trio(load.domContentLoaded)}; JavaScript of the first frame ${trio(load.firstFrameJs)}.`,
+  );
+}
 const m = data.machine;
 const header = `Run ${data.date} — ${m.command}; ${m.build}; ${m.nproc} × ${m.cpu}; Node ${m.node}; Chromium ${m.chromium}; window ${data.viewport.width} × ${data.viewport.height} at DPR 1.`;
-const text = `${header}\n\n${md}\n${detail}\n`;
+const text = `${header}\n\n${md}\n${detail.join("\n")}\n`;
 console.log(`\n${text}`);
 mkdirSync("bench/results", { recursive: true });
 if (!profile) {

@@ -174,7 +174,10 @@ function printParts(label: string, marks: readonly Mark[]): void {
   const acc: Record<string, number[]> = {};
   for (const m of marks) {
     const parts = (m.detail as { parts?: Record<string, number> } | null)?.parts;
-    if (m.name === "curvelab:drawn" && parts) for (const [k, v] of Object.entries(parts)) (acc[k] ??= []).push(v);
+    if (m.name === "curvelab:drawn" && parts) {
+      for (const [k, v] of Object.entries(parts)) (acc[k] ??= []).push(v);
+      (acc["(outside parts)"] ??= []).push((m.detail?.frame ?? 0) - Object.values(parts).reduce((a, b) => a + b, 0));
+    }
   }
   for (const [k, v] of Object.entries(acc)) {
     const st = stats(v);

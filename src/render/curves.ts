@@ -15,17 +15,20 @@ export interface Stroke {
   readonly alpha?: number;
 }
 
+/** Strokes the current path; dashes and transparency are set only for the strokes that have them, and undone after. */
 function stroke(ctx: CanvasRenderingContext2D, vp: Viewport, s: Stroke): void {
   screenTransform(ctx, vp);
   ctx.strokeStyle = s.color;
   ctx.lineWidth = s.width;
   ctx.lineJoin = "round";
   ctx.lineCap = "round";
-  ctx.setLineDash(s.dash ?? []);
-  ctx.globalAlpha = s.alpha ?? 1;
+  const dashed = s.dash !== undefined && s.dash.length > 0;
+  const alpha = s.alpha ?? 1;
+  if (dashed) ctx.setLineDash(s.dash!);
+  if (alpha !== 1) ctx.globalAlpha = alpha;
   ctx.stroke();
-  ctx.globalAlpha = 1;
-  ctx.setLineDash([]);
+  if (alpha !== 1) ctx.globalAlpha = 1;
+  if (dashed) ctx.setLineDash([]);
 }
 
 /**

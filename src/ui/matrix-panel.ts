@@ -17,13 +17,17 @@ import { controlColor } from "../render/palette.js";
 const inputOffsetKey = (c: CurveState) => inputOffset(c);
 const power = (r: number) => (r === 0 ? "1" : r === 1 ? "u" : `u${sup(r)}`);
 
-/** A table whose cells are rewritten only when their text changes. */
+/**
+ * A table whose cells are rewritten only when their text changes. What each cell shows is
+ * kept here too, so that a frame compares strings instead of reading the text back from the
+ * document.
+ */
 class MatrixTable {
   readonly el: HTMLTableElement;
   #shape = "";
-  #cells: HTMLTableCellElement[][] = [];
-  #rowHeads: HTMLTableCellElement[] = [];
-  #colHeads: HTMLTableCellElement[] = [];
+  /** Column heads, then row heads, then the cells row by row; with the text each shows. */
+  #nodes: HTMLTableCellElement[] = [];
+  #texts: string[] = [];
   #colors: string[] = [];
 
   constructor(label: string, cls = "") {
@@ -31,30 +35,36 @@ class MatrixTable {
   }
 
   set(rows: readonly string[], cols: readonly string[], cells: readonly (readonly string[])[], colColors?: readonly string[]): void {
-    const shape = `${rows.length}x${cols.length}`;
+    const R = rows.length, K = cols.length;
+    const shape = `${R}x${K}`;
     if (shape !== this.#shape) {
       this.#shape = shape;
-      this.#colHeads = cols.map(() => h("th", { scope: "col" }));
+      const colHeads = cols.map(() => h("th", { scope: "col" }));
+      const rowHeads = rows.map(() => h("th", { scope: "row" }));
+      const grid = rows.map(() => cols.map(() => h("td")));
+      this.#nodes = [...colHeads, ...rowHeads, ...grid.flat()];
+      this.#texts = this.#nodes.map(() => "");
       this.#colors = cols.map(() => "");
-      this.#rowHeads = rows.map(() => h("th", { scope: "row" }));
-      this.#cells = rows.map(() => cols.map(() => h("td")));
       this.el.replaceChildren(
-        h("thead", {}, h("tr", {}, h("td", { class: "cl-corner" }), ...this.#colHeads)),
-        h("tbody", {}, ...rows.map((_, r) => h("tr", {}, this.#rowHeads[r]!, ...this.#cells[r]!))),
+        h("thead", {}, h("tr", {}, h("td", { class: "cl-corner" }), ...colHeads)),
+        h("tbody", {}, ...rows.map((_, r) => h("tr", {}, rowHeads[r]!, ...grid[r]!))),
       );
     }
-    cols.forEach((c, i) => {
-      const th = this.#colHeads[i]!;
-      setText(th, c);
-      // Compared with what was written, not read back from the style (which reserializes it).
+    const put = (k: number, text: string) => {
+      if (this.#texts[k] === text) return;
+      this.#texts[k] = text;
+      this.#nodes[k]!.textContent = text;
+    };
+    for (let i = 0; i < K; i++) {
+      put(i, cols[i]!);
       const color = colColors?.[i] ?? "";
       if (this.#colors[i] !== color) {
         this.#colors[i] = color;
-        th.style.borderBottomColor = color;
+        this.#nodes[i]!.style.borderBottomColor = color;
       }
-    });
-    rows.forEach((r, i) => setText(this.#rowHeads[i]!, r));
-    cells.forEach((row, r) => row.forEach((text, i) => setText(this.#cells[r]![i]!, text)));
+    }
+    for (let r = 0; r < R; r++) put(K + r, rows[r]!);
+    for (let r = 0; r < R; r++) for (let i = 0; i < K; i++) put(K + R + r * K + i, cells[r]?.[i] ?? "");
   }
 }
 
@@ -122,6 +132,7 @@ export class MatrixPanel {
       setText(this.#caption, "No matrix until the curve can be built (see the message by the curve settings).");
       this.el.classList.add("is-empty");
       this.#key = [];
+      this.#segKey = [];
       return;
     }
     if (this.el.classList.contains("is-empty")) this.el.classList.remove("is-empty");
@@ -134,12 +145,13 @@ export class MatrixPanel {
     const key = [curve.pieces[j], j, curve.segments, t, scene.powerOrder, this.#app.palette(), c.family, c.points.length, inputOffsetKey(c), c.constraints];
     if (key.every((x, i) => x === this.#key[i])) return;
     this.#key = key;
-    this.#asc.checked = scene.powerOrder === "ascending";
-    this.#desc.checked = scene.powerOrder === "descending";
+    if (this.#asc.checked !== (scene.powerOrder === "ascending")) this.#asc.checked = scene.powerOrder === "ascending";
+    if (this.#desc.checked !== (scene.powerOrder === "descending")) this.#desc.checked = scene.powerOrder === "descending";
     this.#render(c, curve, t, scene.powerOrder === "descending");
   }
 
-  #staticKey: unknown[] = [];
+  #segKey: unknown[] = [];
+  #colLabels: string[] = [];
 
   #render(c: CurveState, curve: PolyCurve, t: number, desc: boolean): void {
     const pal = this.#app.palette();
@@ -153,41 +165,42 @@ export class MatrixPanel {
     const n = basis.length; // degree + 1
     const k = controls.length;
     const window = piece.window;
-    const globalLabels: Partial<Record<CurveState["family"], string[]>> = {
-      // The segment's own controls, which the family computes from every input.
-      naturalChain: [`p${sub(j)}`, `f′(${j})`, `f″(${j})`, `p${sub(j + 1)}`],
-      naturalSpline: [`p${sub(j)}`, `h·m${sub(j)}`, `p${sub(j + 1)}`, `h·m${sub(j + 1)}`],
-      midpointChain: [`f(${j})`, `p${sub(j + 1)}`],
-    };
-    const colLabels = controls.map((_, i) => {
-      if (!window) return globalLabels[c.family]?.[i] ?? `c${sub(i)}`;
-      const info = inputInfo(c, window[i]!);
-      const sc = piece.scale?.[i] ?? 1;
-      return sc !== 1 ? `${num(sc, 3)}·${info.label}` : info.label;
-    });
-    setText(
-      this.#caption,
-      `Segment ${j + 1} of ${curve.segments}, t ∈ [${num(t0, 3)}, ${num(t1, 3)}], u = ${num(u, 3)}` +
-        (window ? "" : " — a global family: this segment's controls are its own f, f′, … computed from every point"),
-    );
-    this.#P.set(colLabels, ["x", "y"], controls.map((p) => [num(p[0]!, 3), num(p[1]!, 3)]), undefined);
-    const order = Array.from({ length: n }, (_, r) => (desc ? n - 1 - r : r));
-    // B, C and the mix change with the segment's matrix, not with the points: a drag rewrites only p and f(u).
-    const skey = [basis, window, piece.scale, desc, pal, c.family, c.constraints, inputOffsetKey(c), window ? "" : j];
-    if (!skey.every((x, i) => x === this.#staticKey[i])) {
-      this.#staticKey = skey;
-      this.#matrices(c, basis, window ?? null, colLabels, order, desc, n, k);
+    // The labels, the caption, B, C and u · B follow the segment's matrix and u, not its
+    // controls: a drag that moves this segment's controls rewrites only p and f(u).
+    const segKey = [basis, window, piece.scale, u, j, t0, t1, desc, pal, c.family, c.points.length, c.constraints, inputOffsetKey(c), curve.segments];
+    if (!segKey.every((x, i) => x === this.#segKey[i])) {
+      const fresh = !this.#segKey.length || segKey.slice(0, 3).some((x, i) => x !== this.#segKey[i]) || segKey.slice(7).some((x, i) => x !== this.#segKey[7 + i]);
+      this.#segKey = segKey;
+      const globalLabels: Partial<Record<CurveState["family"], string[]>> = {
+        // The segment's own controls, which the family computes from every input.
+        naturalChain: [`p${sub(j)}`, `f′(${j})`, `f″(${j})`, `p${sub(j + 1)}`],
+        naturalSpline: [`p${sub(j)}`, `h·m${sub(j)}`, `p${sub(j + 1)}`, `h·m${sub(j + 1)}`],
+        midpointChain: [`f(${j})`, `p${sub(j + 1)}`],
+      };
+      this.#colLabels = controls.map((_, i) => {
+        if (!window) return globalLabels[c.family]?.[i] ?? `c${sub(i)}`;
+        const info = inputInfo(c, window[i]!);
+        const sc = piece.scale?.[i] ?? 1;
+        return sc !== 1 ? `${num(sc, 3)}·${info.label}` : info.label;
+      });
+      setText(
+        this.#caption,
+        `Segment ${j + 1} of ${curve.segments}, t ∈ [${num(t0, 3)}, ${num(t1, 3)}], u = ${num(u, 3)}` +
+          (window ? "" : " — a global family: this segment's controls are its own f, f′, … computed from every point"),
+      );
+      const order = Array.from({ length: n }, (_, r) => (desc ? n - 1 - r : r));
+      // B, C and the mix change with the segment's matrix (global families: with the segment).
+      if (fresh || !window) this.#matrices(c, basis, window ?? null, this.#colLabels, order, desc, n, k);
+      // f(u) = u · B · p: the power vector and u · B.
+      const uvec = order.map((r) => u ** r);
+      const w = Array.from({ length: k }, (_, i) => basis.reduce((s, row, r) => s + u ** r * row[i]!, 0));
+      setText(this.#formulaLines[1]![1], `[${uvec.map((x) => num(x, 3)).join("  ")}]`);
+      setText(this.#formulaLines[2]![1], `[${w.map((x) => num(x, 3)).join("  ")}]`);
+      setText(this.#formulaLines[3]![0], `f(${num(u, 3)}) =`);
     }
-
-    // f(u) = u · B · p, with numbers.
-    const uvec = order.map((r) => u ** r);
-    const w = Array.from({ length: k }, (_, i) => basis.reduce((s, row, r) => s + u ** r * row[i]!, 0));
+    this.#P.set(this.#colLabels, ["x", "y"], controls.map((p) => [num(p[0]!, 3), num(p[1]!, 3)]), undefined);
     const p = curve.point(t);
-    const f = this.#formulaLines;
-    setText(f[1]![1], `[${uvec.map((x) => num(x, 3)).join("  ")}]`);
-    setText(f[2]![1], `[${w.map((x) => num(x, 3)).join("  ")}]`);
-    setText(f[3]![0], `f(${num(u, 3)}) =`);
-    setText(f[3]![1], `(${num(p[0]!, 3)}, ${num(p[1]!, 3)})`);
+    setText(this.#formulaLines[3]![1], `(${num(p[0]!, 3)}, ${num(p[1]!, 3)})`);
   }
 
   #matrices(c: CurveState, basis: PolyCurve["pieces"][number]["basis"], window: readonly number[] | null, colLabels: string[], order: number[], desc: boolean, n: number, k: number): void {
