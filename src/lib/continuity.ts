@@ -22,11 +22,11 @@ function derivativesAt(c: PolyCurve, s: number, u: number): number[][] {
   return out;
 }
 
-/** Partial Bell polynomial B_{n,k}(x_1, …, x_{n−k+1}) by its recurrence. */
-function bell(n: number, k: number, x: readonly number[], memo: Map<string, number>): number {
+/** Partial Bell polynomial B_{n,k}(x_1, …, x_{n−k+1}) by its recurrence, memoized under n·64 + k. */
+function bell(n: number, k: number, x: readonly number[], memo: Map<number, number>): number {
   if (n === 0 && k === 0) return 1;
   if (n === 0 || k === 0) return 0;
-  const key = `${n},${k}`;
+  const key = n * 64 + k;
   const m = memo.get(key);
   if (m !== undefined) return m;
   // B_{n,k} = Σ_{i=1}^{n−k+1} C(n−1, i−1) x_i B_{n−i,k−1}
@@ -40,7 +40,7 @@ function bell(n: number, k: number, x: readonly number[], memo: Map<string, numb
   return sum;
 }
 
-const norm = (v: readonly number[]) => Math.hypot(...v);
+const norm = (v: readonly number[]) => (v.length === 2 ? Math.hypot(v[0]!, v[1]!) : Math.hypot(...v));
 const dot = (a: readonly number[], b: readonly number[]) => a.reduce((s, x, i) => s + x * b[i]!, 0);
 
 export interface Continuity {
@@ -98,7 +98,7 @@ export function continuityAt(curve: Curve, t: number, tolerance = 1e-9): Continu
   const beta: number[] = [];
   let G = 0;
   for (let jj = 1; jj <= c.degree; jj++) {
-    const memo = new Map<string, number>();
+    const memo = new Map<number, number>();
     beta.push(0);
     const residual = L[jj]!.slice();
     for (let k = 2; k <= jj; k++) {
