@@ -2,7 +2,7 @@
 // runs bench/ui/ui.bench.ts in Chromium, prints the table, saves bench/results/ui-latest.json
 // and .md, and exits with 1 when a target is missed (2 when the run itself failed).
 //
-// Environment: BENCH_UI_PORT (default 5260), BENCH_MOVES (400), BENCH_LOADS (10),
+// Environment: BENCH_UI_PORT (default 5260), BENCH_MOVES (400), BENCH_ROUNDS (3), BENCH_LOADS (10),
 // BENCH_PROFILE=1 (unminified build + a CPU profile per drag in bench/results/profiles/),
 // BENCH_NO_BUILD=1 (reuse dist/), BENCH_GREP=<title part> (run only some scenarios).
 import { spawn, spawnSync } from "node:child_process";
@@ -62,7 +62,7 @@ const verdict = (m) => (m === true ? "met" : m === false ? "MISSED" : "not run")
 const rows = [];
 for (const s of data.scenarios) {
   if (s.kind === "drag") {
-    rows.push([s.title, `${s.moves} moves, ${s.frames} frames`, f(s.js.p50), f(s.js.p95), f(s.js.max), `p95 ≤ ${s.target.ms} ms`, verdict(s.met)]);
+    rows.push([s.title, `${s.moves} moves, ${s.frames} frames (median of ${s.rounds} rounds)`, f(s.js.p50), f(s.js.p95), f(s.js.max), `p95 ≤ ${s.target.ms} ms`, verdict(s.met)]);
   } else if (s.kind === "embed" && s.status) {
     rows.push([s.title, s.status, "—", "—", "—", "all drawn ≤ 1500 ms, heap ≤ 40 MB", verdict(s.met)]);
   } else if (s.kind === "embed") {
@@ -84,11 +84,11 @@ const detail = [];
 if (drags.length) {
   detail.push(
     "",
-    "Drag frames in detail, ms (p50 / p95 / max): the handlers' and the frame's share of the JavaScript time, the span from the input mark to the drawn mark (idle wait included), and the first drag after the scene opened (not counted above):",
+    "Drag frames in detail, ms (p50 / p95 / max, the median round unless said otherwise): the handlers' and the frame's share of the JavaScript time, the span from the input mark to the drawn mark (idle wait included), each round's p95, all rounds together, and the first drag after the scene opened (not counted above):",
     "",
-    "| Scenario | handlers | drawing | input → drawn | first drag |",
-    "|---|---|---|---|---|",
-    ...drags.map((s) => `| ${s.id} | ${trio(s.handler)} | ${trio(s.frame)} | ${trio(s.latency)} | ${trio(s.firstDrag.js)} (${s.firstDrag.frames} frames) |`),
+    "| Scenario | handlers | drawing | input → drawn | p95 of each round | all rounds pooled | first drag |",
+    "|---|---|---|---|---|---|---|",
+    ...drags.map((s) => `| ${s.id} | ${trio(s.handler)} | ${trio(s.frame)} | ${trio(s.latency)} | ${s.roundsP95.map(f).join(", ")} | ${trio(s.pooled)} | ${trio(s.firstDrag.js)} (${s.firstDrag.frames} frames) |`),
   );
 }
 const load = data.scenarios.find((s) => s.kind === "load");

@@ -18,6 +18,7 @@ import { BENCH_SCENES, type BenchScene } from "./scenes.js";
 
 const BASE = process.env.BENCH_URL ?? "http://127.0.0.1:5260";
 const MOVES = Number(process.env.BENCH_MOVES ?? 400);
+const ROUNDS = Math.max(1, Number(process.env.BENCH_ROUNDS ?? 3));
 const LOADS = Number(process.env.BENCH_LOADS ?? 10);
 const OUT = process.env.BENCH_OUT ?? "bench/results/ui-raw.json.tmp";
 const PROFILE_DIR = process.env.BENCH_PROFILE_DIR ?? "";
@@ -190,29 +191,40 @@ const FIRST_MOVES = 100;
 
 for (const b of BENCH_SCENES) {
   test(`drag: ${b.title}`, async ({ browser }) => {
-    test.setTimeout(240_000);
+    test.setTimeout(120_000 * (ROUNDS + 1));
     const { context, page } = await newPage(browser);
     const where = await openScene(page, b);
     const name = `Control point ${b.drag + 1}`;
     const first = await dragLoop(page, name, FIRST_MOVES, null);
-    const run = await dragLoop(page, name, MOVES, PROFILE_DIR ? `${PROFILE_DIR}/${b.id}.cpuprofile` : null);
-    // A point that did not follow the mouse would make the numbers meaningless.
-    if (!first.moved || !run.moved) throw new Error(`${b.id}: the drag did not move ${name}`);
-    const ps = run.ps;
-    const js = stats(ps.map((p) => p.js));
+    const rounds: ReturnType<typeof pairs>[] = [];
+    for (let r = 0; r < ROUNDS; r++) {
+      const run = await dragLoop(page, name, MOVES, PROFILE_DIR && r === 0 ? `${PROFILE_DIR}/${b.id}.cpuprofile` : null);
+      // A point that did not follow the mouse would make the numbers meaningless.
+      if (!run.moved) throw new Error(`${b.id}: the drag did not move ${name}`);
+      rounds.push(run.ps);
+    }
+    if (!first.moved) throw new Error(`${b.id}: the drag did not move ${name}`);
+    // The round whose 95th percentile is the median of the rounds' stands for the scenario,
+    // so that a burst of other work on the machine during one round does not decide the row.
+    const byP95 = rounds.map((ps) => ({ ps, js: stats(ps.map((p) => p.js)) })).sort((x, y) => x.js.p95 - y.js.p95);
+    const { ps, js } = byP95[(byP95.length - 1) >> 1]!;
+    const all = rounds.flat();
     results.push({
       id: b.id,
       title: b.title,
       kind: "drag",
       page: where,
       moves: MOVES,
+      rounds: ROUNDS,
       frames: ps.length,
       js: roundStats(js),
       handler: roundStats(stats(ps.map((p) => p.handler))),
       frame: roundStats(stats(ps.map((p) => p.frame))),
       latency: roundStats(stats(ps.map((p) => p.latency))),
+      roundsP95: rounds.map((r) => round(stats(r.map((p) => p.js)).p95)),
+      pooled: roundStats(stats(all.map((p) => p.js))),
       firstDrag: { moves: FIRST_MOVES, frames: first.ps.length, js: roundStats(stats(first.ps.map((p) => p.js))) },
-      target: { metric: "p95 of js", ms: b.p95 },
+      target: { metric: "p95 of js (median round)", ms: b.p95 },
       met: js.p95 <= b.p95 && ps.length >= 300,
     });
     await context.close();
