@@ -1,18 +1,28 @@
 // `npm run bench:ui`: builds the site (and the benchmark's scene page), serves the built files,
 // runs bench/ui/ui.bench.ts in Chromium, prints the table, saves bench/results/ui-latest.json
-// and .md, and exits with 1 when a target is missed (2 when the run itself failed).
+// and .md (ui-partial.* when any setting below is given), and exits with 1 when a target is
+// missed (2 when the run itself failed).
 //
 // Environment: BENCH_UI_PORT (default 5260), BENCH_MOVES (400), BENCH_ROUNDS (3), BENCH_LOADS (10),
 // BENCH_PROFILE=1 (unminified build + a CPU profile per drag in bench/results/profiles/),
 // BENCH_NO_BUILD=1 (reuse dist/), BENCH_GREP=<title part> (run only some scenarios).
 import { spawn, spawnSync } from "node:child_process";
-import { cpus } from "node:os";
+import { cpus, totalmem } from "node:os";
 import { mkdirSync, readFileSync, rmSync, writeFileSync } from "node:fs";
 import { serve } from "./serve.mjs";
 
 const port = Number(process.env.BENCH_UI_PORT ?? 5260);
 const profile = process.env.BENCH_PROFILE === "1";
 const raw = "bench/results/ui-raw.json.tmp";
+
+function cpuinfoMHz() {
+  try {
+    const m = /cpu MHz\s*:\s*([\d.]+)/.exec(readFileSync("/proc/cpuinfo", "utf8"));
+    return m ? Math.round(Number(m[1])) : 0;
+  } catch {
+    return 0;
+  }
+}
 
 function run(cmd, args, env = {}) {
   const r = spawnSync(cmd, args, { stdio: "inherit", env: { ...process.env, ...env } });
@@ -48,11 +58,21 @@ try {
 rmSync(raw, { force: true });
 
 const chromium = data.browser;
+let playwright = "unknown";
+try {
+  playwright = JSON.parse(readFileSync("node_modules/@playwright/test/package.json", "utf8")).version;
+} catch {
+  /* reported as unknown */
+}
 data.machine = {
   nproc: cpus().length,
   cpu: cpus()[0]?.model ?? "unknown",
+  // Virtual machines may report no clock speed to Node (0); Linux says it in /proc/cpuinfo.
+  mhz: cpus()[0]?.speed || cpuinfoMHz(),
+  memoryGiB: Math.round(totalmem() / 2 ** 30),
   node: process.version,
   chromium,
+  playwright,
   command: "npm run bench:ui",
   build: profile ? "vite build --minify false (profiling)" : "vite build (production)",
 };
@@ -99,14 +119,16 @@ if (load) {
   );
 }
 const m = data.machine;
-const header = `Run ${data.date} — ${m.command}; ${m.build}; ${m.nproc} × ${m.cpu}; Node ${m.node}; Chromium ${m.chromium}; window ${data.viewport.width} × ${data.viewport.height} at DPR 1.`;
+const header = `Run ${data.date} — \`${m.command}\`; ${m.build}; ${m.nproc} × ${m.cpu}${m.mhz ? ` at ${m.mhz} MHz` : ""}, ${m.memoryGiB} GiB; Node ${m.node}; Chromium ${m.chromium} headless through Playwright ${m.playwright}; window ${data.viewport.width} × ${data.viewport.height} at DPR 1.`;
 const text = `${header}\n\n${md}\n${detail.join("\n")}\n`;
 console.log(`\n${text}`);
 mkdirSync("bench/results", { recursive: true });
-if (!profile) {
-  writeFileSync("bench/results/ui-latest.json", `${JSON.stringify(data, null, 2)}\n`);
-  writeFileSync("bench/results/ui-latest.md", text);
-}
+// Only a whole run with the default settings is "latest"; anything else is a partial run.
+const partial = profile || ["BENCH_GREP", "BENCH_MOVES", "BENCH_ROUNDS", "BENCH_LOADS", "BENCH_NO_BUILD", "BENCH_PARTS"].some((k) => process.env[k]);
+const out = partial ? "bench/results/ui-partial" : "bench/results/ui-latest";
+writeFileSync(`${out}.json`, `${JSON.stringify({ ...data, partial }, null, 2)}\n`);
+writeFileSync(`${out}.md`, text);
+console.log(`bench:ui: written to ${out}.json and .md`);
 const missed = data.scenarios.filter((s) => s.met === false);
 if (status !== 0) {
   console.error("bench:ui: the benchmark run failed (see above)");

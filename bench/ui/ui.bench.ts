@@ -166,7 +166,12 @@ async function dragLoop(page: Page, name: string, moves: number, profile: string
   }
   await page.mouse.up();
   await frames(page);
-  if (process.env.BENCH_PARTS) printParts(name, marks);
+  if (process.env.BENCH_PARTS) {
+    printParts(name, marks);
+    const js = pairs(marks).map((p) => p.js);
+    const worst = js.indexOf(Math.max(...js));
+    console.log(`${name}: first frames ${js.slice(0, 4).map((x) => x.toFixed(2)).join(" ")}; slowest is frame ${worst + 1} of ${js.length}`);
+  }
   return { ps: pairs(marks), moved: mid !== x0 };
 }
 

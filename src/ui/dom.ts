@@ -35,9 +35,16 @@ export function setChildren(el: Element, ...children: Child[]): void {
   append(el, ...children);
 }
 
-/** Sets text only when it changed (cheap enough to call every frame). */
+/**
+ * Sets text only when it changed (cheap enough to call every frame). An element that holds
+ * one text node keeps it and has its data changed: no node is made or removed.
+ */
 export function setText(el: Element, text: string): void {
-  if (el.textContent !== text) el.textContent = text;
+  const t = el.firstChild;
+  if (t !== null && t === el.lastChild && t.nodeType === 3) {
+    const node = t as Text;
+    if (node.data !== text) node.data = text;
+  } else if (el.textContent !== text) el.textContent = text;
 }
 
 /** Sets an attribute only when its value changed: a write, even of the same value, is a mutation that observers and the accessibility tree are told about. */

@@ -39,9 +39,10 @@ class MatrixTable {
     const shape = `${R}x${K}`;
     if (shape !== this.#shape) {
       this.#shape = shape;
-      const colHeads = cols.map(() => h("th", { scope: "col" }));
-      const rowHeads = rows.map(() => h("th", { scope: "row" }));
-      const grid = rows.map(() => cols.map(() => h("td")));
+      // Each cell holds one text node from the start, whose data the frames change.
+      const colHeads = cols.map(() => h("th", { scope: "col" }, ""));
+      const rowHeads = rows.map(() => h("th", { scope: "row" }, ""));
+      const grid = rows.map(() => cols.map(() => h("td", {}, "")));
       this.#nodes = [...colHeads, ...rowHeads, ...grid.flat()];
       this.#texts = this.#nodes.map(() => "");
       this.#colors = cols.map(() => "");
@@ -53,7 +54,7 @@ class MatrixTable {
     const put = (k: number, text: string) => {
       if (this.#texts[k] === text) return;
       this.#texts[k] = text;
-      this.#nodes[k]!.textContent = text;
+      this.#nodes[k]!.firstChild!.nodeValue = text;
     };
     for (let i = 0; i < K; i++) {
       put(i, cols[i]!);

@@ -28,6 +28,7 @@ export class ParamBar {
   readonly #compare: ReturnType<typeof choice<string>>;
   #raf = 0;
   #last = 0;
+  #synced: unknown[] = [];
 
   constructor(app: LabContext) {
     this.#app = app;
@@ -80,12 +81,17 @@ export class ParamBar {
   }
 
   update(scene: Scene): void {
-    if (document.activeElement !== this.#slider && Number(this.#slider.value) !== scene.t) this.#slider.value = String(scene.t);
     const playing = this.#app.ui.playing;
-    setText(this.#play, playing ? "❚❚" : "▶");
-    setAttr(this.#play, "aria-label", playing ? "Pause" : "Play");
-    for (const [k, input] of this.#toggles) if (input.checked !== scene.show[k]) input.checked = scene.show[k];
-    this.#compare.set(scene.compare ?? "");
+    // The controls follow the scene's t, flags and comparison, which a drag leaves alone.
+    const key = [scene.t, scene.show, scene.compare, playing, document.activeElement === this.#slider];
+    if (!key.every((x, i) => x === this.#synced[i])) {
+      this.#synced = key;
+      if (document.activeElement !== this.#slider && Number(this.#slider.value) !== scene.t) this.#slider.value = String(scene.t);
+      setText(this.#play, playing ? "❚❚" : "▶");
+      setAttr(this.#play, "aria-label", playing ? "Pause" : "Play");
+      for (const [k, input] of this.#toggles) if (input.checked !== scene.show[k]) input.checked = scene.show[k];
+      this.#compare.set(scene.compare ?? "");
+    }
     const good = this.#app.store.entries()[scene.selected]?.good;
     if (good) {
       const [a, b] = good.curve.domain;
