@@ -170,6 +170,15 @@ async function dragLoop(page: Page, name: string, moves: number, profile: string
     printParts(name, marks);
     const js = pairs(marks).map((p) => p.js);
     const worst = js.indexOf(Math.max(...js));
+    {
+      const drawn = marks.filter((m) => m.name === "curvelab:drawn" && m.detail && (m.detail as { parts?: unknown }).parts);
+      const sorted = drawn.slice().sort((x, y) => (y.detail!.js ?? 0) - (x.detail!.js ?? 0));
+      const top = sorted.slice(0, Math.ceil(sorted.length * 0.08));
+      const avg: Record<string, number> = {};
+      for (const m of top) for (const [k, v] of Object.entries((m.detail as { parts: Record<string, number> }).parts)) avg[k] = (avg[k] ?? 0) + v / top.length;
+      const hnd = top.reduce((a, m) => a + (m.detail!.handler ?? 0), 0) / top.length;
+      console.log(`${name}: slowest 8%: js ${(top.reduce((a, m) => a + m.detail!.js!, 0) / top.length).toFixed(2)}, handler ${hnd.toFixed(2)}, ${Object.entries(avg).filter(([, v]) => v > 0.02).map(([k, v]) => `${k} ${v.toFixed(2)}`).join(", ")}`);
+    }
     console.log(`${name}: first frames ${js.slice(0, 4).map((x) => x.toFixed(2)).join(" ")}; slowest is frame ${worst + 1} of ${js.length}`);
   }
   return { ps: pairs(marks), moved: mid !== x0 };
