@@ -11,19 +11,21 @@ import { fitView, setView } from "../state/actions.js";
 import { findPreset } from "../state/presets.js";
 import { makeCurveState, makeScene, PANELS, type PanelId, type Scene, type Vec } from "../state/scene.js";
 import type { Palette } from "../render/palette.js";
+import type { Viewport } from "../render/viewport.js";
 import { BlendingPanel } from "./blending-panel.js";
 import type { LabContext, UiState } from "./context.js";
 import { CurvePanel } from "./curve-panel.js";
-import { h } from "./dom.js";
+import { h, setAttr } from "./dom.js";
 import { Editor } from "./editor.js";
 import { curveHandles } from "./handles.js";
 import { KnotLine } from "./knot-line.js";
 import { LabPanel } from "./lab-panel.js";
 import { MatrixPanel } from "./matrix-panel.js";
+import { Messages, type LabMessage } from "./messages.js";
 import { Notes } from "./notes.js";
 import { ParamBar } from "./param-bar.js";
 import { Store } from "./store.js";
-import { initTheme, readPalette } from "./theme.js";
+import { initTheme, themePalette, type ThemeChoice } from "./theme.js";
 import { Toolbar } from "./toolbar.js";
 import css from "./styles.css?inline";
 
@@ -36,6 +38,19 @@ export interface LabOptions {
   readonly readonly?: boolean;
   /** Called after each frame in which the scene changed. */
   readonly onChange?: (scene: Scene) => void;
+  /**
+   * Inside another page (the element, the iframe page): no brand and no scenes menu, the
+   * display options folded, a layout that follows the size of its box, not of the window.
+   */
+  readonly embedded?: boolean;
+  /** Show the selected curve's settings panel (default true). */
+  readonly settings?: boolean;
+  /** A theme to show instead of the user's remembered choice; nothing is stored. */
+  readonly theme?: ThemeChoice;
+  /** Extra controls for the toolbar, before the undo buttons. */
+  readonly actions?: readonly Node[];
+  /** Frame the scene once the layout has settled, instead of keeping its view. */
+  readonly fit?: boolean;
 }
 
 export interface LabHandle {
@@ -44,6 +59,18 @@ export interface LabHandle {
   setScene(scene: Scene, options?: { undoable?: boolean }): void;
   undo(): void;
   redo(): void;
+  /** The lab's outer element (it carries the theme). */
+  readonly element: HTMLElement;
+  /** The main canvas's mapping from world units to CSS pixels, once it has a size. */
+  viewport(): Viewport | null;
+  /** The colours of the theme shown now. */
+  palette(): Palette;
+  /** The main canvas (its backing store is at device pixel ratio). */
+  readonly canvas: HTMLCanvasElement;
+  /** Shows a banner above the canvas; the function it returns removes it. */
+  notify(message: LabMessage): () => void;
+  /** Forces a theme ("auto" follows the system); only for labs mounted with `theme`. */
+  setTheme(theme: ThemeChoice): void;
   destroy(): void;
 }
 
@@ -56,23 +83,41 @@ export function defaultScene(): Scene {
 }
 
 let sheet: CSSStyleSheet | null = null;
-function adoptStyles(root: HTMLElement | ShadowRoot): () => void {
-  sheet ??= (() => {
+/** Numbers the mounts, so that marks from several labs on one page can be told apart. */
+let labCount = 0;
+/** Marks written since the last clearing, for all labs of the page, and the most kept. */
+let marks = 0;
+const MARKS = 10_000;
+/** The lab's stylesheet, made once per page and shared by every lab on it. */
+export function labStyleSheet(): CSSStyleSheet {
+  return (sheet ??= (() => {
     const s = new CSSStyleSheet();
     s.replaceSync(css);
     return s;
-  })();
-  const target: DocumentOrShadowRoot = root instanceof ShadowRoot ? root : root.ownerDocument;
-  if (!target.adoptedStyleSheets.includes(sheet)) target.adoptedStyleSheets = [...target.adoptedStyleSheets, sheet];
-  const s = sheet;
+  })());
+}
+
+/**
+ * Adopts the stylesheet where the lab lives: its shadow root when `root` is one or sits in
+ * one (the element mounts into a box inside its shadow root), else the document.
+ */
+function adoptStyles(root: HTMLElement | ShadowRoot): () => void {
+  const s = labStyleSheet();
+  const node = root instanceof ShadowRoot ? root : root.getRootNode();
+  const shadow = node instanceof ShadowRoot ? node : null;
+  const target: DocumentOrShadowRoot = shadow ?? (root as HTMLElement).ownerDocument;
+  const added = !target.adoptedStyleSheets.includes(s);
+  if (added) target.adoptedStyleSheets = [...target.adoptedStyleSheets, s];
   return () => {
-    if (root instanceof ShadowRoot) root.adoptedStyleSheets = root.adoptedStyleSheets.filter((x) => x !== s);
+    if (shadow && added) shadow.adoptedStyleSheets = shadow.adoptedStyleSheets.filter((x) => x !== s);
   };
 }
 
 export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {}): LabHandle {
   const unadopt = adoptStyles(root);
-  const app = h("div", { class: "cl-app" });
+  const embedded = options.embedded ?? false;
+  const app = h("div", { class: embedded ? "cl-app cl-embedded" : "cl-app" });
+  const messages = new Messages();
   const live = h("div", { class: "cl-sr", role: "status", "aria-live": "polite" });
   const store = new Store(options.scene ?? defaultScene());
   const allowed = new Set<PanelId>(options.panels ?? PANELS);
@@ -80,12 +125,18 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
   const ui: UiState = { highlight: -1, hoverT: null, drag: null, playing: false, version: 0 };
   let palette: Palette | null = null;
   let raf = 0;
+  // The benchmark's measure (docs/performance.md): the JavaScript time of the input handlers
+  // since the last frame, plus the frame's own drawing time, without the idle wait between.
   let inputOpen = false;
+  let handlerMs = 0;
+  let inputStart = 0;
+  let handlerOpen = false;
+  const labId = ++labCount;
   let notified: Scene | null = null;
   let pendingFocus: string | null = null;
   // Fitting waits until the layout has settled (panels and notes change the canvas's size in
   // the frames after a scene is loaded): a countdown of frames, then a fit.
-  let fitIn = options.scene ? 0 : 3;
+  let fitIn = options.scene && !options.fit ? 0 : 3;
 
   const invalidate = () => {
     if (!raf) raf = requestAnimationFrame(frame);
@@ -95,18 +146,29 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
     ui,
     root: app,
     readonly: options.readonly ?? false,
-    palette: () => (palette ??= readPalette(app)),
+    embedded,
+    palette: () => (palette ??= themePalette(app, theme.current())),
     invalidate,
     setUi(patch) {
       Object.assign(ui, patch);
       ui.version++;
       invalidate();
     },
-    inputMark() {
-      // One mark per frame: the first input after the last drawing starts the measurement.
+    inputMark(start = performance.now()) {
+      // One measurement per frame, from the first input after the last drawing. The input
+      // mark itself is written with the drawn one, so that writing it costs the handler nothing.
       if (!inputOpen) {
         inputOpen = true;
-        performance.mark("curvelab:input");
+        inputStart = start;
+        handlerMs = 0;
+      }
+      // The handler's time ends when its listener returns: the first microtask after it.
+      if (!handlerOpen) {
+        handlerOpen = true;
+        queueMicrotask(() => {
+          handlerOpen = false;
+          handlerMs += performance.now() - start;
+        });
       }
       invalidate();
     },
@@ -135,9 +197,9 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
     palette = null;
     blending.repaint();
     invalidate();
-  });
-  const toolbar = new Toolbar(ctx, () => theme.toggle(), () => theme.current());
-  const notes = new Notes();
+  }, options.theme);
+  const toolbar = new Toolbar(ctx, () => theme.toggle(), () => theme.current(), options.actions);
+  const notes = new Notes(embedded);
   const editor = new Editor(ctx, "main");
   const compare = new Editor(ctx, "compare");
   const knots = new KnotLine(ctx);
@@ -170,8 +232,10 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
 
   const views = h("div", { class: "cl-views" }, editor.el, compare.el);
   const stage = h("section", { class: "cl-stage", "aria-label": "Canvas" }, views, knots.el, param.el);
-  const side = h("div", { class: "cl-side" }, toggles, curvePanel.el, lab.el, blending.el, matrix.el);
-  app.append(toolbar.el, notes.el, h("div", { class: "cl-body" }, stage, side), live);
+  const showSettings = options.settings ?? true;
+  const side = h("div", { class: "cl-side" }, allowed.size > 1 ? toggles : null, showSettings ? curvePanel.el : null, lab.el, blending.el, matrix.el);
+  const body = h("div", { class: "cl-body" }, stage, side);
+  app.append(toolbar.el, messages.el, notes.el, body, live);
   root.appendChild(app);
 
   /**
@@ -211,51 +275,90 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
     store.replace(setView(store.scene, fitView(positions(store.scene), vp.width, vp.height)));
   }
 
+  // The parts of a frame, in drawing order. The first frame draws only the bar, the notes and
+  // the stage (canvas, knot line, parameter bar); the side panels follow one frame later, so
+  // that the curve is on screen sooner.
+  let frameScene = store.scene;
+  let showLab = false;
+  const parts: [string, () => void, boolean][] = [
+    ["toolbar", () => toolbar.update(frameScene), true],
+    ["notes", () => notes.update(frameScene), true],
+    ["editor", () => {
+      // A fit is due once the layout has settled: a drawing of the view before it would be
+      // thrown away (with many embeds starting at once, that is most of the start-up cost).
+      if (fitIn > 0 && editor.sized) return;
+      editor.update(frameScene);
+    }, true],
+    ["compare", () => {
+      compare.el.hidden = !frameScene.compare;
+      if (frameScene.compare) compare.update(frameScene);
+    }, true],
+    ["knots", () => knots.update(frameScene), true],
+    ["param", () => param.update(frameScene), true],
+    ["curve", () => {
+      if (showSettings) curvePanel.update(frameScene);
+    }, false],
+    ["lab", () => lab.update(frameScene, showLab), false],
+    ["blending", () => blending.update(frameScene, allowed.has("blending") && frameScene.panels.includes("blending")), false],
+    ["matrix", () => matrix.update(frameScene, allowed.has("matrix") && frameScene.panels.includes("matrix")), false],
+    ["toggles", () => {
+      for (const [p, b] of panelToggles) setAttr(b, "aria-pressed", String(p === "lab" ? showLab : frameScene.panels.includes(p)));
+      // With nothing beside the canvas, the canvas takes the whole width.
+      const empty = !showSettings && !showLab && !(allowed.size > 1) && ![...allowed].some((p) => frameScene.panels.includes(p));
+      body.classList.toggle("is-single", empty);
+    }, false],
+  ];
+  let firstFrame = true;
+
   function frame(): void {
+    const start = performance.now();
     raf = 0;
-    const scene = store.scene;
+    const scene = (frameScene = store.scene);
     const c = scene.curves[scene.selected];
-    const showLab = allowed.has("lab") && (scene.panels.includes("lab") || c?.family === "constraints");
-    const parts: [string, () => void][] = [
-      ["toolbar", () => toolbar.update(scene)],
-      ["notes", () => notes.update(scene)],
-      ["editor", () => editor.update(scene)],
-      ["compare", () => {
-        compare.el.hidden = !scene.compare;
-        if (scene.compare) compare.update(scene);
-      }],
-      ["knots", () => knots.update(scene)],
-      ["param", () => param.update(scene)],
-      ["curve", () => curvePanel.update(scene)],
-      ["lab", () => lab.update(scene, showLab)],
-      ["blending", () => blending.update(scene, allowed.has("blending") && scene.panels.includes("blending"))],
-      ["matrix", () => matrix.update(scene, allowed.has("matrix") && scene.panels.includes("matrix"))],
-      ["toggles", () => {
-        for (const [p, b] of panelToggles) b.setAttribute("aria-pressed", String(p === "lab" ? showLab : scene.panels.includes(p)));
-      }],
-    ];
-    for (const [name, run] of parts) {
+    showLab = allowed.has("lab") && (scene.panels.includes("lab") || c?.family === "constraints");
+    const first = firstFrame;
+    firstFrame = false;
+    const partMs: Record<string, number> = {};
+    for (const [name, run, early] of parts) {
+      if (first && !early) continue;
+      const t0 = performance.now();
       try {
         run();
       } catch (e) {
         // A drawing bug must not take the rest of the app down with it.
         console.error(`curvelab: ${name} failed to update`, e);
       }
+      partMs[name] = performance.now() - t0;
     }
+    if (first) invalidate();
     if (fitIn > 0 && editor.sized) {
       fitIn--;
       if (fitIn === 0) fit();
       else invalidate();
     }
-    performance.mark("curvelab:drawn");
-    inputOpen = false;
-    app.dataset.ready = "true";
+    // Ready once everything has been drawn once.
+    if (!first && app.dataset.ready !== "true") app.dataset.ready = "true";
     if (pendingFocus) {
       const name = pendingFocus;
       pendingFocus = null;
       const b = [...app.querySelectorAll<HTMLButtonElement>("button.cl-pt")].find((x) => x.getAttribute("aria-label") === name);
       b?.focus();
     }
+    const end = performance.now();
+    const input = inputOpen ? handlerMs : 0;
+    // The browser keeps every mark until it is cleared: a lab that animates for minutes
+    // would otherwise pile them up.
+    if ((marks += 2) > MARKS) {
+      marks = 0;
+      performance.clearMarks("curvelab:input");
+      performance.clearMarks("curvelab:drawn");
+    }
+    if (inputOpen) performance.mark("curvelab:input", { startTime: inputStart, detail: { lab: labId } });
+    performance.mark("curvelab:drawn", {
+      startTime: end,
+      detail: { parts: partMs, lab: labId, handler: input, frame: end - start, js: input + end - start, curves: editor.drawnCurves },
+    });
+    inputOpen = false;
     if (scene !== notified) {
       notified = scene;
       options.onChange?.(scene);
@@ -279,7 +382,10 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
     }
   };
   // On a page of its own the app also takes the shortcuts when nothing in particular has focus.
-  const keyTarget: HTMLElement | Document = root instanceof ShadowRoot ? app : root.ownerDocument;
+  // Embedded (in a shadow root, or among other labs of a page), only keys inside this lab:
+  // Ctrl+Z on the page must not undo every embed at once.
+  const shadowed = root instanceof ShadowRoot || root.getRootNode() instanceof ShadowRoot;
+  const keyTarget: HTMLElement | Document = shadowed || embedded ? app : root.ownerDocument;
   const onDocKey = (e: Event) => {
     const t = e.target as Node;
     if (t === app.ownerDocument.body || app.contains(t)) onKey(e as KeyboardEvent);
@@ -295,12 +401,18 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
     },
     undo: () => store.undo(),
     redo: () => store.redo(),
+    element: app,
+    canvas: editor.canvas,
+    viewport: () => (editor.sized ? editor.viewport() : null),
+    palette: () => ctx.palette(),
+    notify: (m) => messages.show(m),
+    setTheme: (t) => theme.set(t),
     destroy() {
       if (raf) cancelAnimationFrame(raf);
       param.stop();
       unsubscribe();
       theme.destroy();
-      toolbar.menu.destroy();
+      toolbar.menu?.destroy();
       editor.destroy();
       compare.destroy();
       blending.destroy();

@@ -3,39 +3,47 @@
  * shown), add a curve, undo and redo, reset the view, and the theme switch.
  */
 import { addCurve, select } from "../state/actions.js";
-import { FAMILY_LABELS, LIMITS, type Scene } from "../state/scene.js";
-import { curveColor } from "../render/palette.js";
+import { FAMILY_LABELS, LIMITS, type CurveState, type Scene } from "../state/scene.js";
+import { curveColor, type Palette } from "../render/palette.js";
 import type { LabContext } from "./context.js";
-import { h, setText } from "./dom.js";
+import { h, setAttr, setText } from "./dom.js";
 import { PresetsMenu } from "./presets-menu.js";
 
 export class Toolbar {
   readonly el: HTMLElement;
-  readonly menu: PresetsMenu;
+  /** The scenes menu (none when embedded). */
+  readonly menu: PresetsMenu | null;
   readonly #app: LabContext;
   readonly #chips: HTMLElement;
   readonly #undo: HTMLButtonElement;
   readonly #redo: HTMLButtonElement;
   readonly #add: HTMLButtonElement;
   readonly #theme: HTMLButtonElement;
-  #sig = "";
+  #shown: { pal: Palette; selected: number; curves: readonly CurveState[] } | null = null;
+  #themeFor: Palette | null = null;
 
-  constructor(app: LabContext, onTheme: () => void, themeName: () => string) {
+  /**
+   * `actions` are extra controls placed before the undo buttons (the app's share and file
+   * buttons, an embed's "Open in full app" link). An embedded lab has no brand and no scenes
+   * menu: the page around it chose the scene.
+   */
+  constructor(app: LabContext, onTheme: () => void, themeName: () => string, actions: readonly Node[] = []) {
     this.#app = app;
-    this.menu = new PresetsMenu(app);
+    this.menu = app.embedded ? null : new PresetsMenu(app);
     const store = app.store;
     this.#chips = h("div", { class: "cl-chips", role: "group", "aria-label": "Curves" });
-    this.#add = h("button", { type: "button", class: "cl-btn cl-btn-quiet", title: "Add a curve", onclick: () => store.commit(addCurve(store.scene)) }, "+ Curve");
+    this.#add = h("button", { type: "button", class: "cl-btn cl-btn-quiet cl-add-curve", title: "Add a curve", onclick: () => store.commit(addCurve(store.scene)) }, "+ Curve");
     this.#undo = h("button", { type: "button", class: "cl-btn", title: "Undo (Ctrl+Z)", onclick: () => store.undo() }, "Undo");
     this.#redo = h("button", { type: "button", class: "cl-btn", title: "Redo (Ctrl+Shift+Z)", onclick: () => store.redo() }, "Redo");
     const reset = h("button", { type: "button", class: "cl-btn", title: "Fit every curve in the view (0 on the canvas)", onclick: () => app.fit() }, "Reset view");
-    this.#theme = h("button", { type: "button", class: "cl-btn cl-btn-icon", "aria-pressed": "false", onclick: () => onTheme() }, "Dark theme");
+    this.#theme = h("button", { type: "button", class: "cl-btn cl-btn-icon cl-theme-toggle", "aria-pressed": "false", onclick: () => onTheme() }, "Dark theme");
     this.el = h(
       "header",
       { class: "cl-bar" },
-      h("span", { class: "cl-brand" }, "curvelab"),
-      this.menu.el,
+      app.embedded ? null : h("span", { class: "cl-brand" }, "curvelab"),
+      this.menu?.el,
       h("div", { class: "cl-bar-curves" }, this.#chips, app.readonly ? null : this.#add),
+      actions.length ? h("div", { class: "cl-bar-actions" }, ...actions) : null,
       h("div", { class: "cl-bar-end" }, app.readonly ? null : this.#undo, app.readonly ? null : this.#redo, reset, this.#theme),
     );
     this.#themeName = themeName;
@@ -45,9 +53,12 @@ export class Toolbar {
 
   update(scene: Scene): void {
     const pal = this.#app.palette();
-    const sig = `${scene.selected}|${scene.curves.map((c) => `${c.family}:${c.color}:${c.visible}`).join(",")}|${pal.curves[0]}`;
-    if (sig !== this.#sig) {
-      this.#sig = sig;
+    // The chips show each curve's family, colour and visibility: rebuilt only when one changed.
+    const last = this.#shown;
+    const same = last !== null && last.pal === pal && last.selected === scene.selected && last.curves.length === scene.curves.length &&
+      scene.curves.every((c, i) => { const o = last.curves[i]!; return o === c || (o.family === c.family && o.color === c.color && o.visible === c.visible); });
+    if (!same) {
+      this.#shown = { pal, selected: scene.selected, curves: scene.curves };
       const store = this.#app.store;
       this.#chips.replaceChildren(
         ...scene.curves.map((c, i) => {
@@ -69,11 +80,14 @@ export class Toolbar {
       );
       this.#add.disabled = scene.curves.length >= LIMITS.curves;
     }
-    this.#undo.disabled = !this.#app.store.canUndo;
-    this.#redo.disabled = !this.#app.store.canRedo;
+    if (this.#undo.disabled !== !this.#app.store.canUndo) this.#undo.disabled = !this.#app.store.canUndo;
+    if (this.#redo.disabled !== !this.#app.store.canRedo) this.#redo.disabled = !this.#app.store.canRedo;
+    // A theme change replaces the palette, so the theme button only needs a look when it did.
+    if (pal === this.#themeFor) return;
+    this.#themeFor = pal;
     const dark = this.#themeName() === "dark";
     setText(this.#theme, dark ? "Light theme" : "Dark theme");
-    this.#theme.setAttribute("aria-pressed", "false");
-    this.#theme.title = dark ? "Switch to the light theme" : "Switch to the dark theme";
+    setAttr(this.#theme, "aria-pressed", "false");
+    setAttr(this.#theme, "title", dark ? "Switch to the light theme" : "Switch to the dark theme");
   }
 }
