@@ -32,6 +32,8 @@ function run(cmd, args, env = {}) {
 if (process.env.BENCH_NO_BUILD !== "1") {
   const minify = profile ? ["--minify", "false"] : [];
   if (run("npx", ["vite", "build", "--logLevel", "warn", ...minify]) !== 0) process.exit(2);
+  // The lecture pages load the element from the site's own curve-lab.js.
+  if (run("npx", ["vite", "build", "-c", "vite.element.config.ts", "--mode", "site", "--logLevel", "warn", ...minify]) !== 0) process.exit(2);
   if (run("npx", ["vite", "build", "--config", "bench/ui/vite.config.ts", ...minify]) !== 0) process.exit(2);
 }
 
@@ -86,8 +88,8 @@ for (const s of data.scenarios) {
   } else if (s.kind === "embed" && s.status) {
     rows.push([s.title, s.status, "—", "—", "—", "all drawn ≤ 1500 ms, heap ≤ 40 MB", verdict(s.met)]);
   } else if (s.kind === "embed") {
-    rows.push([`${s.title}: all drawn (ms after navigation)`, `${s.loads} loads, ${s.drawn}/${s.embeds} embeds`, f(s.allDrawn.p50), f(s.allDrawn.p95), f(s.allDrawn.max), `max ≤ ${s.target.ms} ms`, verdict(s.allDrawn.max <= s.target.ms && s.embeds >= 24)]);
-    rows.push([`${s.title}: JS heap after GC (MB)`, `${s.loads} loads`, f(s.heapMB.p50), f(s.heapMB.p95), f(s.heapMB.max), `max ≤ ${s.target.heapMB} MB`, verdict(s.heapMB.max <= s.target.heapMB)]);
+    rows.push([`${s.title}: all drawn (ms after navigation)`, `${s.loads} loads, ${s.drawn}/${s.embeds} embeds`, f(s.allDrawn.p50), f(s.allDrawn.p95), f(s.allDrawn.max), `max ≤ ${s.target.ms} ms`, verdict(Number.isFinite(s.allDrawn.max) && s.allDrawn.max <= s.target.ms && s.embeds >= 24 && s.drawn >= s.embeds)]);
+    rows.push([`${s.title}: JS heap after GC (MB)`, `${s.loads} loads`, f(s.heapMB.p50), f(s.heapMB.p95), f(s.heapMB.max), `max ≤ ${s.target.heapMB} MB`, verdict(Number.isFinite(s.heapMB.max) && s.heapMB.max <= s.target.heapMB)]);
   } else if (s.kind === "load") {
     rows.push([`${s.title} (ms)`, `${s.loads} cold loads`, f(s.firstDraw.p50), f(s.firstDraw.p95), f(s.firstDraw.max), `max ≤ ${s.target.ms} ms`, verdict(s.met)]);
   }

@@ -26,6 +26,8 @@ const VIEWPORT = { width: 1280, height: 800 };
 
 /** Embed pages, in order of preference: a page made for this benchmark, else the demo. */
 const EMBED_PAGES = ["/embed-bench.html", "/embed-demo.html"];
+/** 24 embeds of 300 px in rows of three at 1280 px wide, with the page's heading: about 3,000 px. */
+const EMBED_VIEWPORT = { width: 1280, height: 3600 };
 const EMBEDS = 24;
 const EMBED_MS = 1500;
 const EMBED_HEAP_MB = 40;
@@ -50,9 +52,9 @@ test.afterAll(() => {
   writeFileSync(OUT, JSON.stringify({ date: new Date().toISOString(), browser: browserVersion, viewport: VIEWPORT, moves: MOVES, loads: LOADS, scenarios: results }, null, 2));
 });
 
-async function newPage(browser: Browser): Promise<{ context: BrowserContext; page: Page }> {
+async function newPage(browser: Browser, viewport = VIEWPORT): Promise<{ context: BrowserContext; page: Page }> {
   browserVersion = browser.version();
-  const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1 });
+  const context = await browser.newContext({ viewport, deviceScaleFactor: 1 });
   const page = await context.newPage();
   page.on("pageerror", (e) => console.error(`pageerror: ${e.message}`));
   return { context, page };
@@ -261,7 +263,9 @@ test("embeds: 24 on one page", async ({ browser }) => {
   }
   const runs: { all: number; drawn: number; embeds: number; by: string; heapMB: number; memoryMB: number }[] = [];
   for (let k = 0; k < Math.max(3, Math.ceil(LOADS / 2)); k++) {
-    const { context, page } = await newPage(browser);
+    // A window tall enough for the whole page: every embed is in view at once and starts at
+    // once, the worst case for the page (embeds below the fold would otherwise wait for a scroll).
+    const { context, page } = await newPage(browser, EMBED_VIEWPORT);
     await page.goto(`${BASE}${path}`);
     // Each embed's first drawing of a curve: its lab's first drawn mark with curves > 0 (in
     // the page and in same-origin iframes, on the page's clock), else the moment its

@@ -59,7 +59,7 @@ export class BlendingPanel {
     this.#note = h("p", { class: "cl-hint" });
     const p = panel("Blending functions", "cl-blending-panel", this.#wrap, this.#readout, this.#note);
     this.el = p.el;
-    this.#resize = new ResizeObserver(() => this.#measure());
+    this.#resize = new ResizeObserver((entries) => this.#measure(entries[entries.length - 1]));
     this.#resize.observe(this.#wrap);
     this.#wrap.addEventListener("pointermove", (e) => this.#hover(e));
     this.#wrap.addEventListener("pointerleave", () => {
@@ -79,8 +79,10 @@ export class BlendingPanel {
     this.#resize.disconnect();
   }
 
-  #measure(): void {
-    const w = Math.round(this.#wrap.getBoundingClientRect().width);
+  /** Sizes the canvases to the plot's box, read from the observer's entry (no layout forced). */
+  #measure(entry?: ResizeObserverEntry): void {
+    const box = entry?.borderBoxSize?.[0];
+    const w = Math.round(box ? box.inlineSize : this.#wrap.getBoundingClientRect().width);
     const dpr = Math.max(1, Math.min(4, globalThis.devicePixelRatio || 1));
     if (w === this.#layout.width && dpr === this.#layout.dpr) return;
     this.#layout = { ...this.#layout, width: w, dpr };
@@ -109,7 +111,7 @@ export class BlendingPanel {
   update(scene: Scene, visible: boolean): void {
     this.el.hidden = !visible;
     if (!visible) return;
-    if (this.#layout.width === 0) this.#measure();
+    // The resize observer reports the plot's width (also when the panel is shown again).
     if (this.#layout.width === 0) return;
     const c = scene.curves[scene.selected];
     const e = this.#app.store.entries()[scene.selected];

@@ -103,7 +103,7 @@ export class Editor {
     });
     this.canvas.addEventListener("wheel", (e) => this.#wheel(e), { passive: false });
     this.canvas.addEventListener("keydown", (e) => this.#key(e));
-    this.#resize = new ResizeObserver(() => this.#measure());
+    this.#resize = new ResizeObserver((entries) => this.#measure(entries[entries.length - 1]));
     this.#resize.observe(this.el);
   }
 
@@ -113,8 +113,14 @@ export class Editor {
     this.#overlay?.destroy();
   }
 
-  #measure(): void {
-    const r = this.el.getBoundingClientRect();
+  /**
+   * Sizes the canvas to its box: from the resize observer's entry when there is one (no layout
+   * forced: with many labs on a page, reading each box by getBoundingClientRect between writes
+   * would lay the page out once per lab), else from the layout.
+   */
+  #measure(entry?: ResizeObserverEntry): void {
+    const box = entry?.borderBoxSize?.[0];
+    const r = box ? { width: box.inlineSize, height: box.blockSize } : this.el.getBoundingClientRect();
     const dpr = Math.max(1, Math.min(4, globalThis.devicePixelRatio || 1));
     const w = Math.max(1, Math.round(r.width)), hh = Math.max(1, Math.round(r.height));
     if (w === this.#w && hh === this.#h && dpr === this.#dpr) return;
@@ -189,9 +195,10 @@ export class Editor {
 
   update(scene: Scene): void {
     // A window moved to a screen of another pixel density keeps its size but not its sharpness.
-    if (!this.#sized || (globalThis.devicePixelRatio || 1) !== this.#dprSeen) {
+    // (Until the resize observer has reported the canvas's box, there is nothing to draw on.)
+    if ((globalThis.devicePixelRatio || 1) !== this.#dprSeen) {
       this.#dprSeen = globalThis.devicePixelRatio || 1;
-      this.#measure();
+      if (this.#sized) this.#measure();
     }
     this.#drawn = 0;
     if (!this.#sized) return;

@@ -134,9 +134,13 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
   const labId = ++labCount;
   let notified: Scene | null = null;
   let pendingFocus: string | null = null;
-  // Fitting waits until the layout has settled (panels and notes change the canvas's size in
-  // the frames after a scene is loaded): a countdown of frames, then a fit.
+  // A scene that asks to be framed is fitted as soon as the canvas has a size, and fitted again
+  // when the canvas changes size in the next few frames (panels and notes settle the layout
+  // after a scene is loaded), unless the view was changed meanwhile by something other than
+  // the fit.
   let fitIn = options.scene && !options.fit ? 0 : 3;
+  let fitSize = "";
+  let fitted: Scene["view"] | null = null;
 
   const invalidate = () => {
     if (!raf) raf = requestAnimationFrame(frame);
@@ -189,6 +193,8 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
       store.commit(p.scene(), { whole: true });
       // The preset's view was chosen for some canvas; frame it for this one.
       fitIn = 3;
+      fitSize = "";
+      fitted = null;
       ctx.announce(`Loaded ${p.title}`);
     },
   };
@@ -275,6 +281,23 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
     store.replace(setView(store.scene, fitView(positions(store.scene), vp.width, vp.height)));
   }
 
+  /** The automatic framing of a loaded scene (see fitIn); true when it changed the view. */
+  function autoFit(): boolean {
+    if (fitIn === 0) return false;
+    if (fitted && store.scene.view !== fitted) {
+      fitIn = 0;
+      return false;
+    }
+    if (!editor.sized) return false;
+    const vp = editor.viewport();
+    const size = `${vp.width}x${vp.height}`;
+    if (size === fitSize || vp.width < 2) return false;
+    fitSize = size;
+    fit();
+    fitted = store.scene.view;
+    return true;
+  }
+
   // The parts of a frame, in drawing order. The first frame draws only the bar, the notes and
   // the stage (canvas, knot line, parameter bar); the side panels follow one frame later, so
   // that the curve is on screen sooner.
@@ -284,9 +307,7 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
     ["toolbar", () => toolbar.update(frameScene), true],
     ["notes", () => notes.update(frameScene), true],
     ["editor", () => {
-      // A fit is due once the layout has settled: a drawing of the view before it would be
-      // thrown away (with many embeds starting at once, that is most of the start-up cost).
-      if (fitIn > 0 && editor.sized) return;
+      if (autoFit()) frameScene = store.scene;
       editor.update(frameScene);
     }, true],
     ["compare", () => {
@@ -331,11 +352,7 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
       partMs[name] = performance.now() - t0;
     }
     if (first) invalidate();
-    if (fitIn > 0 && editor.sized) {
-      fitIn--;
-      if (fitIn === 0) fit();
-      else invalidate();
-    }
+    if (fitIn > 0 && editor.sized) fitIn--;
     // Ready once everything has been drawn once.
     if (!first && app.dataset.ready !== "true") app.dataset.ready = "true";
     if (pendingFocus) {
