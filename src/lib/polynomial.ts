@@ -29,6 +29,11 @@ export interface PieceSpec {
    * are evaluated in Bernstein form instead; the basis matrix stays what the panels show.
    */
   readonly bezier?: readonly (readonly number[])[];
+  /**
+   * How the Bézier points combine the controls, `bezier[k] = Σ_a bezierMix[k][a] · controls[a]`
+   * (absent: the controls are the Bézier points). Lets `weights` work in Bernstein form too.
+   */
+  readonly bezierMix?: readonly (readonly number[])[];
 }
 
 /** Degree above which curves whose pieces carry Bézier points are evaluated in Bernstein form. */
@@ -53,6 +58,33 @@ function slack(t0: number, t1: number): number {
 }
 
 /** n!/(n−m)!. */
+/**
+ * The `order`-th derivatives in u of the n + 1 Bernstein polynomials of degree n at u:
+ * n!/(n−k)! times the k-th forward differences of the degree-(n − k) polynomials, each of
+ * which is built by the stable recurrence b_i ← (1 − u) b_i + u b_{i−1}.
+ */
+function bernsteinDerivatives(n: number, order: number, u: number): Float64Array {
+  const out = new Float64Array(n + 1);
+  if (order > n) return out;
+  const m = n - order;
+  const low = new Float64Array(m + 1);
+  low[0] = 1;
+  for (let j = 1; j <= m; j++) {
+    for (let i = j; i >= 1; i--) low[i] = (1 - u) * low[i]! + u * low[i - 1]!;
+    low[0] = (1 - u) * low[0]!;
+  }
+  // d/du b_{i,m+1} = (m+1)(b_{i−1,m} − b_{i,m}), applied `order` times.
+  let cur = low;
+  for (let k = 1; k <= order; k++) {
+    const deg = m + k;
+    const next = new Float64Array(deg + 1);
+    for (let i = 0; i <= deg; i++) next[i] = deg * ((i > 0 ? cur[i - 1]! : 0) - (i < deg ? cur[i]! : 0));
+    cur = next;
+  }
+  out.set(cur);
+  return out;
+}
+
 function falling(n: number, m: number): number {
   let f = 1;
   for (let j = 0; j < m; j++) f *= n - j;
@@ -284,6 +316,18 @@ export class PolyCurve implements Curve {
     const scaleT = derivative === 0 ? 1 : h ** -derivative;
     const out = new Float64Array(this.controlCount);
     const p = this.pieces[s]!;
+    if (p.window && this.bern) {
+      // In Bernstein form, as the curve itself is evaluated at this degree (see BERNSTEIN_ABOVE).
+      const b = bernsteinDerivatives(this.degree, derivative, u);
+      const mix = p.bezierMix;
+      const k = p.controls.length;
+      for (let a = 0; a < k; a++) {
+        let v = 0;
+        for (let i = 0; i < b.length; i++) v += b[i]! * (mix ? mix[i]![a]! : i === a ? 1 : 0);
+        out[p.window[a]!]! += v * (p.scale ? p.scale[a]! : 1) * scaleT;
+      }
+      return out;
+    }
     if (p.window) {
       const rows = p.basis.length;
       const k = p.controls.length;

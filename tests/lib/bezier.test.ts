@@ -118,6 +118,27 @@ describe("any degree", () => {
     }
   });
 
+  it("a degree-20 curve's weights are its Bernstein polynomials, to rounding, and their derivatives blend the derivatives", () => {
+    const n = 20;
+    const pts = Array.from({ length: n + 1 }, (_, i) => [i + Math.sin(i), Math.cos(1.3 * i) * 5]);
+    const curve = bezier(pts);
+    for (const u of linspace(0, 1, 41)) {
+      const w = curve.weights(u);
+      expectClose(Array.from(w), Array.from({ length: n + 1 }, (_, i) => bernstein(n, i, u)), 1e-15, `weights(${u})`);
+      expect(Math.abs(w.reduce((a, b) => a + b, 0) - 1), `Σ weights(${u})`).toBeLessThan(1e-14);
+      for (const k of [1, 2, 5]) {
+        const wk = curve.weights(u, k);
+        const blended = [0, 1].map((c) => wk.reduce((acc, x, i) => acc + x * pts[i]![c]!, 0));
+        const d = curve.derivative(u, k);
+        const size = Math.max(1, ...d.map(Math.abs));
+        expectClose(blended, d, 1e-11 * size, `Σ weights(${u}, ${k}) p_i`);
+        // The blending functions sum to 1, so their derivatives sum to 0.
+        expect(Math.abs(wk.reduce((a, b) => a + b, 0)), `Σ weights(${u}, ${k})`).toBeLessThan(1e-9 * size);
+      }
+    }
+    expect(Array.from(curve.weights(0.4, 21)).every((x) => x === 0)).toBe(true);
+  });
+
   it("derivatives of any order: f^(k)(0) = n!/(n−k)! Δ^k p_0, f^(k)(1) likewise from the end, 0 above the degree", () => {
     for (const c of cases.filter((x) => x.name.startsWith("degree"))) {
       const n: number = c.degree;

@@ -257,6 +257,24 @@ describe("bspline", () => {
   });
 });
 
+describe("high orders", () => {
+  it("order 16 on an uneven knot vector: weights equal Cox–de Boor, and the curve equals their blend", () => {
+    const d = 16;
+    const pts = Array.from({ length: 22 }, (_, i) => [i * 1.5 + Math.sin(i), 4 * Math.cos(0.9 * i)]);
+    const knots = Array.from({ length: pts.length + d }, (_, i) => i + 0.37 * Math.sin(2.1 * i) + (i > 17 && i < 20 ? 0.5 : 0));
+    knots.sort((a, b) => a - b);
+    const curve = bspline(pts, { order: d, knots });
+    const [a, b] = curve.domain;
+    for (const t of linspace(a, b, 57)) {
+      const w = curve.weights(t);
+      const cox = pts.map((_, i) => bsplineBasis(knots, d, i, t));
+      expectClose(Array.from(w), cox, 1e-13, `weights(${t})`);
+      const blended = [0, 1].map((c) => w.reduce((acc, x, i) => acc + x * pts[i]![c]!, 0));
+      expectClose(curve.point(t), blended, 1e-12, `f(${t})`);
+    }
+  });
+});
+
 describe("insertKnot", () => {
   const pts = [[0, 0], [1, 2], [3, 3], [4, 1], [6, 0], [7, 2]];
   const options = { order: 4, knots: [0, 0, 0, 0, 1, 2.5, 3, 3, 3, 3] };

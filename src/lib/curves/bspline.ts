@@ -192,8 +192,11 @@ function spanPieces(pts: readonly (readonly number[])[], d: number, knots: reado
     // points are the blossom values f(u_j, …, u_j, u_{j+1}, …, u_{j+1}).
     if (d - 1 > BERNSTEIN_ABOVE) {
       const p = d - 1;
-      const bez = Array.from({ length: d }, (_, i) => blossom(controls, knots, d, j, [...new Array<number>(p - i).fill(knots[j]!), ...new Array<number>(i).fill(knots[j + 1]!)]));
-      pieces.push({ ...piece, bezier: bez });
+      // The blossom is linear in the controls: run on unit vectors it gives the weights.
+      const units = controls.map((_, a) => controls.map((__, b) => (a === b ? 1 : 0)));
+      const mix = Array.from({ length: d }, (_, i) => blossom(units, knots, d, j, [...new Array<number>(p - i).fill(knots[j]!), ...new Array<number>(i).fill(knots[j + 1]!)]));
+      const bez = mix.map((row) => controls[0]!.map((_, c) => row.reduce((acc, w, a) => acc + w * controls[a]![c]!, 0)));
+      pieces.push({ ...piece, bezier: bez, bezierMix: mix });
     } else {
       pieces.push(piece);
     }
