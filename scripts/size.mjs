@@ -1,12 +1,12 @@
-// `npm run size`: gzip sizes of what users download, against budgets. Bundles with rolldown
-// (the bundler inside Vite), minified, and gzips at level 9, so the numbers are deterministic.
+// `npm run size`: gzip sizes of what users download, against budgets. The library rows are
+// bundled with rolldown (the bundler inside Vite), the element and the app with Vite itself;
+// all minified, and gzipped at level 9, so the numbers are deterministic.
 // Exits 1 when a budget is exceeded. An entry whose source does not exist yet is reported as
 // NOT BUILT YET, with no budget checked, and never counted as passing.
 import { build } from "rolldown";
-import { existsSync, mkdirSync, readdirSync, readFileSync, rmSync, writeFileSync } from "node:fs";
+import { existsSync, mkdirSync, readFileSync, rmSync, writeFileSync } from "node:fs";
 import { join, resolve } from "node:path";
 import { gzipSync } from "node:zlib";
-import { spawnSync } from "node:child_process";
 
 const root = resolve(".");
 const work = resolve("node_modules/.cache/curvelab-size");
@@ -46,28 +46,87 @@ async function entry(label, budget, source, code) {
 
 await entry("curvelab: the whole library", 15 * KB, "src/lib/index.ts", `export * from ${lib};`);
 await entry("curvelab: import { bezier, sample } alone", 4 * KB, "src/lib/index.ts", `export { bezier, sample } from ${lib};`);
-await entry("curvelab/element", 45 * KB, "src/element/define.ts", `export * from ${JSON.stringify(join(root, "src/element/define.ts"))};`);
+// Vite builds (the element and the app): the stylesheets are `?inline` imports, which only
+// Vite resolves. Each build is written to the scratch folder, and its output graph says which
+// chunks a page loads at once (the entry and its static imports, recursively) and which only
+// on demand (dynamic import()). Every file is a download of its own, so each is gzipped alone.
+const vite = await import("vite");
 
-// The app: Vite's production build into a scratch folder, then every JS and CSS asset.
-if (existsSync(join(root, "index.html")) && existsSync(join(root, "src/ui/main.ts"))) {
-  const out = join(work, "site");
-  const r = spawnSync(process.execPath, [join(root, "node_modules/vite/bin/vite.js"), "build", "--outDir", out, "--emptyOutDir", "--logLevel", "error"], { stdio: "inherit" });
-  if (r.status !== 0) {
-    rows.push({ label: "the app's JS + CSS (vite build)", budget: 70 * KB, size: null, status: "BUILD FAILED" });
-  } else {
-    let size = 0;
-    const walk = (dir) => {
-      for (const f of readdirSync(dir, { withFileTypes: true })) {
-        const p = join(dir, f.name);
-        if (f.isDirectory()) walk(p);
-        else if (/\.(m?js|css)$/.test(f.name)) size += gz(readFileSync(p));
-      }
-    };
-    walk(out);
-    rows.push({ label: "the app's JS + CSS (vite build)", budget: 70 * KB, size, status: size <= 70 * KB ? "ok" : "OVER BUDGET" });
+/** The build's chunks and assets (`output` of Vite's build()), or the error that stopped it. */
+async function viteOutput(config) {
+  try {
+    const res = await vite.build({ logLevel: "error", ...config });
+    return (Array.isArray(res) ? res[0] : res).output;
+  } catch (e) {
+    console.error(String(e?.message ?? e).split("\n")[0]);
+    return null;
   }
+}
+
+/**
+ * What a page downloads for `entry` (a chunk of `output`): `initial`, the entry, its static
+ * imports and their CSS; `total`, that plus every chunk reachable through dynamic imports.
+ */
+function downloads(output, entry) {
+  const byName = new Map(output.map((o) => [o.fileName, o]));
+  const bytes = (o) => (o.type === "chunk" ? o.code : o.source);
+  const walk = (starts, dynamic) => {
+    const seen = new Set();
+    const todo = [...starts];
+    while (todo.length) {
+      const name = todo.pop();
+      if (seen.has(name)) continue;
+      seen.add(name);
+      const o = byName.get(name);
+      if (o?.type !== "chunk") continue;
+      todo.push(...o.imports, ...(o.viteMetadata?.importedCss ?? []), ...(dynamic ? o.dynamicImports : []));
+    }
+    return seen;
+  };
+  const size = (names) => [...names].reduce((n, f) => n + (byName.has(f) ? gz(bytes(byName.get(f))) : 0), 0);
+  const initial = walk([entry.fileName], false);
+  const total = walk([entry.fileName], true);
+  return { initial: size(initial), total: size(total), files: initial.size, lazy: total.size - initial.size };
+}
+
+function viteRows(label, budget, output, entry) {
+  if (!output || !entry) {
+    rows.push({ label: `${label}: initial download`, budget, size: null, status: "BUILD FAILED" });
+    return;
+  }
+  const d = downloads(output, entry);
+  rows.push({ label: `${label}: initial download (${d.files} file${d.files === 1 ? "" : "s"})`, budget, size: d.initial, status: d.initial <= budget ? "ok" : "OVER BUDGET" });
+  rows.push({ label: `${label}: with its ${d.lazy} on-demand chunk${d.lazy === 1 ? "" : "s"}`, budget: null, size: d.total, status: "for scale" });
+}
+
+// The element: what `import "curvelab/element"` loads, as one minified, code-split build of
+// src/element/define.ts (the npm build is the same graph, unminified for bundlers to handle).
+if (existsSync(join(root, "src/element/define.ts"))) {
+  const output = await viteOutput({
+    configFile: false,
+    root,
+    publicDir: false,
+    build: {
+      outDir: join(work, "element"),
+      emptyOutDir: true,
+      target: "es2022",
+      minify: true,
+      modulePreload: { polyfill: false },
+      lib: { entry: { define: join(root, "src/element/define.ts") }, formats: ["es"], fileName: (_format, name) => `${name}.js` },
+      rollupOptions: { output: { minify: true, chunkFileNames: "[name]-[hash].js" } },
+    },
+  });
+  viteRows("curvelab/element", 45 * KB, output, output?.find((o) => o.type === "chunk" && o.isEntry));
 } else {
-  rows.push({ label: "the app's JS + CSS (vite build)", budget: 70 * KB, size: null, status: "NOT BUILT YET" });
+  rows.push({ label: "curvelab/element", budget: 45 * KB, size: null, status: "NOT BUILT YET" });
+}
+
+// The app: Vite's production build of the site (vite.config.ts), and what index.html loads.
+if (existsSync(join(root, "index.html")) && existsSync(join(root, "src/ui/main.ts"))) {
+  const output = await viteOutput({ configFile: join(root, "vite.config.ts"), root, build: { outDir: join(work, "site"), emptyOutDir: true } });
+  viteRows("the app (index.html), JS + CSS", 70 * KB, output, output?.find((o) => o.type === "chunk" && o.isEntry && o.facadeModuleId === join(root, "index.html")));
+} else {
+  rows.push({ label: "the app (index.html), JS + CSS", budget: 70 * KB, size: null, status: "NOT BUILT YET" });
 }
 
 // Peers, for scale (no budget): what the benchmark's peers cost for the curve features it uses.
