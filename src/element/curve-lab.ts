@@ -14,12 +14,16 @@
  * inline styles or scripts), so page styles do not leak in or out and a strict
  * Content-Security-Policy is no obstacle. A bad `state` shows the decoder's message inside
  * the element and touches nothing else on the page.
+ *
+ * The tutorial scenes are fetched on demand (../ui/on-demand.ts): an element with a `preset`
+ * starts their download when it connects and waits for them before it starts.
  */
 import { decodeState, encodeState } from "../state/codec.js";
-import { findPreset } from "../state/presets.js";
+import type { Preset } from "../state/presets.js";
 import { PANELS, type PanelId, type Scene } from "../state/scene.js";
 import { sceneTitle } from "../ui/embed-code.js";
 import { mountLab, type LabHandle } from "../ui/lab.js";
+import { presets } from "../ui/on-demand.js";
 import type { ThemeChoice } from "../ui/theme.js";
 import css from "./curve-lab.css?inline";
 
@@ -38,17 +42,26 @@ export const SETTINGS_PANEL = "settings";
 /** What an element would show: a scene (null: the default scene), or why it cannot. */
 export type Resolved = { ok: true; scene: Scene | null; warnings: readonly string[]; fit: boolean } | { ok: false; error: string };
 
+/** Finds a tutorial scene by id (findPreset of src/state/presets.ts). */
+export type PresetLookup = (id: string) => Preset | undefined;
+
+/** The message of an element whose preset is asked for before the tutorial scenes have arrived. */
+export const PRESETS_NOT_LOADED = "The tutorial scenes have not been loaded yet.";
+
 /**
  * The scene of an element's attributes: `state` first (the same text as the app's URL
  * hash), else `preset` (an id from the Tutorial scenes menu), else the default scene. Pure.
+ * A preset is looked up with `find`, by default the tutorial scenes once they have been
+ * fetched (`presets.get()` of ../ui/on-demand.ts); with none, a preset gives PRESETS_NOT_LOADED.
  */
-export function resolveScene(state: string | null, preset: string | null): Resolved {
+export function resolveScene(state: string | null, preset: string | null, find: PresetLookup | null = presets.now()?.findPreset ?? null): Resolved {
   if (state !== null && state.trim() !== "") {
     const r = decodeState(state);
     return r.ok ? { ok: true, scene: r.scene, warnings: r.warnings, fit: false } : { ok: false, error: r.error };
   }
   if (preset !== null && preset.trim() !== "") {
-    const p = findPreset(preset.trim());
+    if (!find) return { ok: false, error: PRESETS_NOT_LOADED };
+    const p = find(preset.trim());
     // A preset's view was chosen for the app's canvas: frame it for this one.
     return p ? { ok: true, scene: p.scene(), warnings: [], fit: true } : { ok: false, error: `There is no tutorial scene called “${preset.trim().slice(0, 64)}”.` };
   }
@@ -152,6 +165,8 @@ export class CurveLabElement extends Base {
   #emitted: string | null = null;
   #timer = 0;
   #phase: "idle" | "waiting" | "running" = "idle";
+  /** Counts starts and stops, so that a start still waiting for the tutorial scenes can tell it is stale. */
+  #run = 0;
   /**
    * Whether the reader has touched the lab. Until then changes are the lab settling in (a
    * preset framed for this box), not news: no change event.
@@ -244,18 +259,32 @@ export class CurveLabElement extends Base {
     if (url) this.#link.href = `${url}#${this.#scene ? encodeState(this.#scene) : (this.#emitted ?? "")}`;
   }
 
+  /** Whether starting needs the tutorial scenes, which have not arrived yet. */
+  #needsPresets(): boolean {
+    return !this.#scene && (this.getAttribute("state") ?? "").trim() === "" && (this.getAttribute("preset") ?? "").trim() !== "" && !presets.now();
+  }
+
   /** Before starting: the lecturer's fallback content, or the scene's title. */
   #placeholder(): void {
+    if (this.#needsPresets()) {
+      // Fetched now, as the element will need them when it starts; the title follows.
+      presets.get().then(
+        () => {
+          if (this.#phase === "waiting") this.#placeholder();
+        },
+        () => {},
+      );
+    }
     const box = document.createElement("div");
     box.className = "ce-placeholder";
     box.setAttribute("part", "placeholder");
     const hasOwn = (this.textContent ?? "").trim() !== "" || this.children.length > 0;
     if (hasOwn) box.append(document.createElement("slot"));
     else {
-      const r = resolveScene(this.getAttribute("state"), this.getAttribute("preset"));
+      const r = presets.now() || !this.#needsPresets() ? resolveScene(this.getAttribute("state"), this.getAttribute("preset")) : null;
       const title = document.createElement("p");
       title.className = "ce-title";
-      title.textContent = r.ok && r.scene ? sceneTitle(r.scene) : "Interactive curve";
+      title.textContent = r?.ok && r.scene ? sceneTitle(r.scene) : "Interactive curve";
       box.append(title);
     }
     const hint = document.createElement("p");
@@ -281,6 +310,23 @@ export class CurveLabElement extends Base {
   #start(): void {
     if (!this.isConnected || this.#phase === "running") return;
     this.#phase = "running";
+    const run = ++this.#run;
+    if (this.#needsPresets()) {
+      // The placeholder stays until the scenes have arrived.
+      presets.get().then(
+        () => {
+          if (run === this.#run && this.isConnected) this.#startNow();
+        },
+        () => {
+          if (run === this.#run && this.isConnected) this.#error("The tutorial scenes could not be loaded: the connection may be down, or the site was updated since this page was opened. Reload the page to try again.");
+        },
+      );
+      return;
+    }
+    this.#startNow();
+  }
+
+  #startNow(): void {
     try {
       this.#mount();
     } catch (e) {
@@ -364,6 +410,7 @@ export class CurveLabElement extends Base {
   }
 
   #stop(): void {
+    this.#run++;
     clearTimeout(this.#timer);
     this.#lab?.destroy();
     this.#lab = null;

@@ -2,18 +2,19 @@
  * The app page: the lab, full window, with its scene kept in the address bar and in the
  * browser. The link in the hash is updated as the user works (debounced, replaceState, so the
  * Back button is not flooded); the scene is autosaved; a link opened later asks before it
- * replaces anything; and the toolbar gains the share and file buttons.
+ * replaces anything; and the toolbar gains the share and file buttons. The embed dialog and
+ * the SVG export are fetched on demand (./on-demand.ts), the first time they are asked for.
  */
 import { encodeState, decodeState } from "../state/codec.js";
 import type { Scene } from "../state/scene.js";
-import { sceneSvg } from "../render/svg.js";
 import { SceneStore, browserStorage } from "./autosave.js";
+import { copyText } from "./clipboard.js";
 import { h } from "./dom.js";
 import { sceneTitle } from "./embed-code.js";
 import { download, fileText, readSceneFile, sceneJson } from "./files.js";
 import { defaultScene, mountLab, type LabHandle } from "./lab.js";
 import { MenuButton } from "./menu-button.js";
-import { copyText, showCopyFallback, showEmbedDialog } from "./share-dialog.js";
+import { loadFailed, onDemand } from "./on-demand.js";
 import { hashText, planStart, sameWork } from "./start.js";
 
 /** Quiet time after the last change before the address bar and the saved scene are updated. */
@@ -32,6 +33,9 @@ function linkFor(text: string, loc: Location = location): string {
   u.hash = text;
   return u.href;
 }
+
+const shareDialog = onDemand(() => import("./share-dialog.js"));
+const svgExport = onDemand(() => import("../render/svg.js"));
 
 export function startApp(root: HTMLElement): AppHandle {
   const saved = new SceneStore(browserStorage());
@@ -106,18 +110,21 @@ export function startApp(root: HTMLElement): AppHandle {
       pending = s;
       flush();
       const link = linkFor(encodeState(s));
+      // The clipboard is asked at once, while the click still counts as the user's gesture;
+      // the dialog for copying by hand is fetched only if it refuses.
       if (await copyText(link)) say("Link copied.");
-      else showCopyFallback(lab!.element, "Copy link", link);
+      else (await share())?.showCopyFallback(lab!.element, "Copy link", link);
     },
   }, "Copy link");
   const copyEmbed = h("button", {
     type: "button",
     class: "cl-btn",
     title: "The element or iframe code that shows this scene in another page",
-    onclick: () => {
+    onclick: async () => {
       const s = get();
       if (!s) return;
-      showEmbedDialog(lab!.element, { state: encodeState(s), base: new URL(".", location.href).href, title: sceneTitle(s) }, (what) => say(`${what} code copied.`));
+      const m = await share();
+      if (m && lab) m.showEmbedDialog(lab.element, { state: encodeState(s), base: new URL(".", location.href).href, title: sceneTitle(s) }, (what) => say(`${what} code copied.`));
     },
   }, "Copy embed code");
 
@@ -128,18 +135,34 @@ export function startApp(root: HTMLElement): AppHandle {
     if (f) void importFile(f);
   });
   const file = new MenuButton("File", [
-    { label: "Export SVG", run: exportSvg },
+    { label: "Export SVG", run: () => void exportSvg() },
     { label: "Export PNG", run: exportPng },
     { label: "Export JSON", run: exportJson },
     { label: "Import JSON…", run: () => picker.click() },
     { label: "Restore previous scene", run: restorePrevious, hidden: () => (saved.previous() ?? previous) === null },
   ], "Export the scene as a picture or a file, or open a scene file");
 
-  function exportSvg(): void {
+  /** The share dialog's module, or null after telling the user it could not be fetched. */
+  async function share() {
+    try {
+      return await shareDialog.get();
+    } catch {
+      lab?.notify(loadFailed("The sharing dialog", "share"));
+      return null;
+    }
+  }
+  async function exportSvg(): Promise<void> {
+    let m;
+    try {
+      m = await svgExport.get();
+    } catch {
+      lab?.notify(loadFailed("The SVG export", "file"));
+      return;
+    }
     const s = get();
     const vp = lab?.viewport();
     if (!s || !lab || !vp) return;
-    const svg = sceneSvg(s, { width: vp.width, height: vp.height, palette: lab.palette(), title: sceneTitle(s) });
+    const svg = m.sceneSvg(s, { width: vp.width, height: vp.height, palette: lab.palette(), title: sceneTitle(s) });
     download("curvelab-scene.svg", new Blob([svg], { type: "image/svg+xml" }));
   }
   function exportPng(): void {

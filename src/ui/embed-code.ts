@@ -4,8 +4,8 @@
  * no DOM, so they are tested as text. Every value is escaped for an HTML attribute or text,
  * though the state itself uses only URL-safe characters.
  */
-import { findPreset } from "../state/presets.js";
 import { FAMILY_LABELS, type Scene } from "../state/scene.js";
+import { presets } from "./on-demand.js";
 
 export interface EmbedOptions {
   /** The scene as encodeState gives it. */
@@ -28,9 +28,12 @@ export function htmlText(s: string): string {
   return s.replace(/&/g, "&amp;").replace(/</g, "&lt;").replace(/>/g, "&gt;").replace(/"/g, "&quot;");
 }
 
-/** What a scene shows, in a few words: its preset's title, or its curve families. */
+/**
+ * What a scene shows, in a few words: its preset's title (once the tutorial scenes have been
+ * fetched, see on-demand.ts), or its curve families.
+ */
 export function sceneTitle(scene: Scene): string {
-  const p = scene.preset ? findPreset(scene.preset) : undefined;
+  const p = scene.preset ? presets.now()?.findPreset(scene.preset) : undefined;
   if (p) return p.title;
   const names = [...new Set(scene.curves.map((c) => FAMILY_LABELS[c.family]))];
   if (names.length === 0) return "Interactive curve";

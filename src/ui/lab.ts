@@ -5,24 +5,29 @@
  * input redraws what changed. Styles are a constructable stylesheet adopted by the root's
  * document or shadow root (no inline <style>, no style attributes in markup), so the app runs
  * under `Content-Security-Policy: default-src 'self'`.
+ *
+ * What the first scene may not need arrives on demand (./on-demand.ts): the tutorial scenes
+ * when a scene names one or the scenes menu opens, the constraint lab panel when it is shown.
+ * Until then the lab draws everything else; a part that cannot be fetched says so in place.
  */
 import { sample } from "../lib/index.js";
 import { fitView, setView } from "../state/actions.js";
-import { findPreset } from "../state/presets.js";
 import { makeCurveState, makeScene, PANELS, type PanelId, type Scene, type Vec } from "../state/scene.js";
 import type { Palette } from "../render/palette.js";
 import type { Viewport } from "../render/viewport.js";
 import { BlendingPanel } from "./blending-panel.js";
 import type { LabContext, UiState } from "./context.js";
 import { CurvePanel } from "./curve-panel.js";
-import { h, setAttr } from "./dom.js";
+import { panel } from "./controls.js";
+import { h, setAttr, setText } from "./dom.js";
 import { Editor } from "./editor.js";
 import { curveHandles } from "./handles.js";
 import { KnotLine } from "./knot-line.js";
-import { LabPanel } from "./lab-panel.js";
+import type { LabPanel } from "./lab-panel.js";
 import { MatrixPanel } from "./matrix-panel.js";
 import { Messages, type LabMessage } from "./messages.js";
 import { Notes } from "./notes.js";
+import { loadFailed, onDemand, presets } from "./on-demand.js";
 import { ParamBar } from "./param-bar.js";
 import { Store } from "./store.js";
 import { initTheme, themePalette, type ThemeChoice } from "./theme.js";
@@ -82,6 +87,9 @@ export function defaultScene(): Scene {
   return makeScene([makeCurveState("catmullRom", START)]);
 }
 
+/** The constraint lab panel, fetched the first time a lab shows it. */
+const labPanelModule = onDemand(() => import("./lab-panel.js"));
+
 let sheet: CSSStyleSheet | null = null;
 /** Numbers the mounts, so that marks from several labs on one page can be told apart. */
 let labCount = 0;
@@ -137,6 +145,7 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
   // Fitting waits until the layout has settled (panels and notes change the canvas's size in
   // the frames after a scene is loaded): a countdown of frames, then a fit.
   let fitIn = options.scene && !options.fit ? 0 : 3;
+  let destroyed = false;
 
   const invalidate = () => {
     if (!raf) raf = requestAnimationFrame(frame);
@@ -183,13 +192,20 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
       requestAnimationFrame(() => (live.textContent = text));
     },
     loadPreset(id) {
-      const p = findPreset(id);
-      if (!p) return;
-      ui.playing = false;
-      store.commit(p.scene(), { whole: true });
-      // The preset's view was chosen for some canvas; frame it for this one.
-      fitIn = 3;
-      ctx.announce(`Loaded ${p.title}`);
+      presets.get().then(
+        (m) => {
+          const p = m.findPreset(id);
+          if (!p || destroyed) return;
+          ui.playing = false;
+          store.commit(p.scene(), { whole: true });
+          // The preset's view was chosen for some canvas; frame it for this one.
+          fitIn = 3;
+          ctx.announce(`Loaded ${p.title}`);
+        },
+        () => {
+          if (!destroyed) messages.show(loadFailed("The tutorial scenes", "presets"));
+        },
+      );
     },
   };
 
@@ -199,7 +215,9 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
     invalidate();
   }, options.theme);
   const toolbar = new Toolbar(ctx, () => theme.toggle(), () => theme.current(), options.actions);
-  const notes = new Notes(embedded);
+  const notes = new Notes(embedded, invalidate, () => {
+    if (!destroyed) messages.show(loadFailed("The notes of this tutorial scene", "presets"));
+  });
   const editor = new Editor(ctx, "main");
   const compare = new Editor(ctx, "compare");
   const knots = new KnotLine(ctx);
@@ -207,7 +225,46 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
   const curvePanel = new CurvePanel(ctx);
   const blending = new BlendingPanel(ctx);
   const matrix = new MatrixPanel(ctx);
-  const lab = new LabPanel(ctx);
+  // The constraint lab panel: a stand-in of the same look until its code has arrived.
+  let lab: LabPanel | null = null;
+  let labLoad: "idle" | "loading" | "failed" = "idle";
+  const labSlot = panel("Constraint lab", "cl-lab-panel is-loading");
+  labSlot.el.hidden = true;
+  const labStatus = h("p", { class: "cl-hint", role: "status" });
+  const labRetry = h("button", { type: "button", class: "cl-btn cl-btn-small", hidden: true, onclick: () => {
+    labLoad = "idle";
+    invalidate();
+  } }, "Try again");
+  labSlot.body.append(labStatus, labRetry);
+  function updateLab(scene: Scene, show: boolean): void {
+    if (lab) return lab.update(scene, show);
+    labSlot.el.hidden = !show;
+    if (!show) return;
+    const mod = labPanelModule.now();
+    if (mod) {
+      lab = new mod.LabPanel(ctx);
+      labSlot.el.replaceWith(lab.el);
+      lab.update(scene, show);
+      return;
+    }
+    if (labLoad === "idle") {
+      labLoad = "loading";
+      labPanelModule.get().then(
+        () => {
+          labLoad = "idle";
+          invalidate();
+        },
+        () => {
+          labLoad = "failed";
+          invalidate();
+        },
+      );
+    }
+    const failed = labLoad === "failed";
+    setText(labStatus, failed ? "The constraint lab could not be loaded: the connection may be down, or the site was updated since this page was opened." : "Loading the constraint lab…");
+    labStatus.setAttribute("role", failed ? "alert" : "status");
+    labRetry.hidden = !failed;
+  }
 
   const panelToggles = new Map<PanelId, HTMLButtonElement>();
   const names: Record<PanelId, string> = { blending: "Blending functions", matrix: "Basis matrix", lab: "Constraint lab" };
@@ -233,7 +290,7 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
   const views = h("div", { class: "cl-views" }, editor.el, compare.el);
   const stage = h("section", { class: "cl-stage", "aria-label": "Canvas" }, views, knots.el, param.el);
   const showSettings = options.settings ?? true;
-  const side = h("div", { class: "cl-side" }, allowed.size > 1 ? toggles : null, showSettings ? curvePanel.el : null, lab.el, blending.el, matrix.el);
+  const side = h("div", { class: "cl-side" }, allowed.size > 1 ? toggles : null, showSettings ? curvePanel.el : null, labSlot.el, blending.el, matrix.el);
   const body = h("div", { class: "cl-body" }, stage, side);
   app.append(toolbar.el, messages.el, notes.el, body, live);
   root.appendChild(app);
@@ -298,7 +355,7 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
     ["curve", () => {
       if (showSettings) curvePanel.update(frameScene);
     }, false],
-    ["lab", () => lab.update(frameScene, showLab), false],
+    ["lab", () => updateLab(frameScene, showLab), false],
     ["blending", () => blending.update(frameScene, allowed.has("blending") && frameScene.panels.includes("blending")), false],
     ["matrix", () => matrix.update(frameScene, allowed.has("matrix") && frameScene.panels.includes("matrix")), false],
     ["toggles", () => {
@@ -331,13 +388,14 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
       partMs[name] = performance.now() - t0;
     }
     if (first) invalidate();
-    if (fitIn > 0 && editor.sized) {
+    // The notes of a preset change the canvas's height when they arrive: the fit waits for them.
+    if (fitIn > 0 && editor.sized && !notes.pending) {
       fitIn--;
       if (fitIn === 0) fit();
       else invalidate();
     }
-    // Ready once everything has been drawn once.
-    if (!first && app.dataset.ready !== "true") app.dataset.ready = "true";
+    // Ready once everything has been drawn once, the parts fetched on demand included.
+    if (!first && app.dataset.ready !== "true" && !notes.pending && !(showLab && !lab && labLoad === "loading")) app.dataset.ready = "true";
     if (pendingFocus) {
       const name = pendingFocus;
       pendingFocus = null;
@@ -408,6 +466,7 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
     notify: (m) => messages.show(m),
     setTheme: (t) => theme.set(t),
     destroy() {
+      destroyed = true;
       if (raf) cancelAnimationFrame(raf);
       param.stop();
       unsubscribe();

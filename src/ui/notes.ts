@@ -2,10 +2,13 @@
  * The preset's notes above the canvas: its title, the tutorial section, and what to notice.
  * Embedded (`folded`), the text waits behind a "What to notice" button, since the page
  * around the embed has its own words and the canvas needs the height.
+ *
+ * The notes live with the tutorial scenes, which are fetched on demand: a scene that names a
+ * preset starts the download, and the notes appear when it has arrived (`pending` until then).
  */
-import { findPreset } from "../state/presets.js";
 import type { Scene } from "../state/scene.js";
 import { h, nextId, setText } from "./dom.js";
+import { presets } from "./on-demand.js";
 
 export class Notes {
   readonly el: HTMLElement;
@@ -15,8 +18,16 @@ export class Notes {
   readonly #text: HTMLElement;
   #hiddenFor: string | null = null;
   #shown: string | null = null;
+  readonly #arrived: () => void;
+  readonly #failed: () => void;
+  /** The preset whose notes are being fetched, or whose download failed (not asked again). */
+  #loading: string | null = null;
+  #failedFor: string | null = null;
 
-  constructor(folded = false) {
+  /** `arrived` runs when the tutorial scenes have been fetched; `failed` when they could not be. */
+  constructor(folded = false, arrived: () => void = () => {}, failed: () => void = () => {}) {
+    this.#arrived = arrived;
+    this.#failed = failed;
     this.#title = h("h2", { class: "cl-notes-title" });
     this.#section = h("span", { class: "cl-badge" });
     this.#group = h("span", { class: "cl-badge cl-badge-quiet" });
@@ -42,8 +53,31 @@ export class Notes {
     this.el.hidden = true;
   }
 
+  /** Whether the notes of the scene last drawn are still on their way. */
+  get pending(): boolean {
+    return this.#loading !== null;
+  }
+
+  #fetch(id: string): void {
+    if (this.#loading === id || this.#failedFor === id) return;
+    this.#loading = id;
+    presets.get().then(
+      () => {
+        this.#loading = null;
+        this.#arrived();
+      },
+      () => {
+        this.#loading = null;
+        this.#failedFor = id;
+        this.#failed();
+      },
+    );
+  }
+
   update(scene: Scene): void {
-    const p = scene.preset ? findPreset(scene.preset) : undefined;
+    const mod = presets.now();
+    if (scene.preset && !mod) this.#fetch(scene.preset);
+    const p = scene.preset && mod ? mod.findPreset(scene.preset) : undefined;
     const id = p?.id ?? null;
     if (id !== this.#shown) {
       this.#shown = id;

@@ -1,11 +1,13 @@
 /**
  * The "Tutorial scenes" menu: every preset, grouped (Figures, Exercises, Ideas), each with
  * its title and section. A menu button opens it; arrow keys move through the items, Escape
- * closes it.
+ * closes it. The scenes are fetched on demand (./on-demand.ts) the first time the menu opens
+ * (or the pointer comes near its button); until they have arrived the menu says so.
  */
-import { PRESETS, type Preset } from "../state/presets.js";
+import type { Preset } from "../state/presets.js";
 import type { LabContext } from "./context.js";
 import { h, nextId } from "./dom.js";
+import { presets } from "./on-demand.js";
 
 const GROUPS: Preset["group"][] = ["Figures", "Exercises", "Ideas"];
 
@@ -14,7 +16,10 @@ export class PresetsMenu {
   readonly #app: LabContext;
   readonly #button: HTMLButtonElement;
   readonly #menu: HTMLElement;
-  readonly #items: HTMLButtonElement[];
+  #items: HTMLButtonElement[] = [];
+  /** The menu's text while the scenes are on their way, or after they failed to arrive. */
+  readonly #status: HTMLElement;
+  #filled = false;
   readonly #outside = (e: Event) => {
     if (!this.el.contains(e.composedPath()[0] as Node) && !e.composedPath().includes(this.el)) this.close();
   };
@@ -23,16 +28,34 @@ export class PresetsMenu {
     this.#app = app;
     const id = nextId("cl-menu");
     this.#button = h("button", { type: "button", class: "cl-btn cl-btn-menu", "aria-haspopup": "menu", "aria-expanded": "false", "aria-controls": id }, "Tutorial scenes");
+    this.#status = h("p", { class: "cl-menu-status", role: "status" }, "Loading the tutorial scenes…");
+    this.#menu = h("div", { class: "cl-menu", id, role: "menu", "aria-label": "Tutorial scenes", "aria-busy": "true", hidden: true }, this.#status);
+    this.el = h("div", { class: "cl-menu-wrap" }, this.#button, this.#menu);
+    // A pointer on its way to the button is a good moment to start the download.
+    this.#button.addEventListener("pointerenter", () => void presets.get().catch(() => {}), { once: true });
+    this.#button.addEventListener("click", () => (this.#menu.hidden ? this.open() : this.close()));
+    this.#button.addEventListener("keydown", (e) => {
+      if (e.key === "ArrowDown") {
+        e.preventDefault();
+        this.open();
+      }
+    });
+    this.#menu.addEventListener("keydown", (e) => this.#key(e));
+  }
+
+  /** The groups of menu items, made once the scenes have arrived. */
+  #fill(list: readonly Preset[]): void {
+    this.#filled = true;
     this.#items = [];
     const groups = GROUPS.map((g) => {
-      const list = PRESETS.filter((p) => p.group === g);
-      if (!list.length) return null;
+      const inGroup = list.filter((p) => p.group === g);
+      if (!inGroup.length) return null;
       const gid = nextId("cl-g");
       return h(
         "div",
         { class: "cl-menu-group", role: "group", "aria-labelledby": gid },
         h("div", { class: "cl-menu-heading", id: gid, role: "presentation" }, g),
-        ...list.map((p) => {
+        ...inGroup.map((p) => {
           const item = h(
             "button",
             { type: "button", role: "menuitem", class: "cl-menu-item", tabindex: -1, "data-preset": p.id, onclick: () => this.#pick(p.id) },
@@ -44,24 +67,37 @@ export class PresetsMenu {
         }),
       );
     });
-    this.#menu = h("div", { class: "cl-menu", id, role: "menu", "aria-label": "Tutorial scenes", hidden: true }, ...groups);
-    this.el = h("div", { class: "cl-menu-wrap" }, this.#button, this.#menu);
-    this.#button.addEventListener("click", () => (this.#menu.hidden ? this.open() : this.close()));
-    this.#button.addEventListener("keydown", (e) => {
-      if (e.key === "ArrowDown") {
-        e.preventDefault();
-        this.open();
-      }
-    });
-    this.#menu.addEventListener("keydown", (e) => this.#key(e));
+    this.#menu.replaceChildren(...groups.filter((g) => g !== null));
+    this.#menu.removeAttribute("aria-busy");
+  }
+
+  #focusCurrent(): void {
+    const cur = this.#items.find((i) => i.dataset.preset === this.#app.store.scene.preset) ?? this.#items[0];
+    cur?.focus();
   }
 
   open(): void {
     this.#menu.hidden = false;
     this.#button.setAttribute("aria-expanded", "true");
-    const cur = this.#items.find((i) => i.dataset.preset === this.#app.store.scene.preset) ?? this.#items[0];
-    cur?.focus();
     this.el.ownerDocument.addEventListener("pointerdown", this.#outside, true);
+    if (this.#filled) {
+      this.#focusCurrent();
+      return;
+    }
+    this.#status.textContent = "Loading the tutorial scenes…";
+    this.#menu.setAttribute("aria-busy", "true");
+    presets.get().then(
+      (m) => {
+        if (!this.#filled) this.#fill(m.PRESETS);
+        // Focus moves into the menu only if it is still open.
+        if (!this.#menu.hidden) this.#focusCurrent();
+      },
+      () => {
+        this.#status.textContent = "The tutorial scenes could not be loaded: the connection may be down, or the site was updated since this page was opened. Close the menu and open it again to retry.";
+        this.#status.setAttribute("role", "alert");
+        this.#menu.removeAttribute("aria-busy");
+      },
+    );
   }
 
   close(focusButton = false): void {

@@ -4,32 +4,9 @@
  * the browser refuses the clipboard (the text, selected, to copy by hand). A native <dialog>:
  * focus stays inside while it is open, Escape closes it.
  */
+import { copyText } from "./clipboard.js";
 import { h, nextId } from "./dom.js";
 import { EMBED_HEIGHT, elementSnippet, iframeSnippet, type EmbedOptions } from "./embed-code.js";
-
-/** Copies text; false when the browser allows neither the clipboard API nor execCommand. */
-export async function copyText(text: string, doc: Document = document): Promise<boolean> {
-  try {
-    await navigator.clipboard.writeText(text);
-    return true;
-  } catch {
-    // Insecure origins and some frames have no clipboard API; a selected field still copies.
-    const area = doc.createElement("textarea");
-    area.value = text;
-    area.setAttribute("readonly", "");
-    area.className = "cl-sr";
-    doc.body.append(area);
-    area.select();
-    let ok = false;
-    try {
-      ok = doc.execCommand("copy");
-    } catch {
-      ok = false;
-    }
-    area.remove();
-    return ok;
-  }
-}
 
 function codeBlock(label: string, text: () => string, onCopied: (what: string) => void): { el: HTMLElement; refresh(): void } {
   const id = nextId("cl-code");

@@ -12,8 +12,17 @@ describe("curvelab/element in Node", () => {
 });
 
 describe("resolveScene: the element's scene from its attributes", async () => {
-  const { resolveScene } = await import("../../src/element/curve-lab.js");
+  const { resolveScene, PRESETS_NOT_LOADED } = await import("../../src/element/curve-lab.js");
+  const { presets } = await import("../../src/ui/on-demand.js");
   const scene = S([C("bezier", [[1, 1], [3, 5], [7, 5], [9, 1]])]);
+
+  it("a preset asked for before the tutorial scenes have arrived is a message, not an exception", () => {
+    expect(resolveScene(null, "fig6-tensions", null)).toEqual({ ok: false, error: PRESETS_NOT_LOADED });
+    // A state needs no preset data, whatever the preset attribute says.
+    expect(resolveScene(encodeState(scene), "fig6-tensions", null).ok).toBe(true);
+  });
+
+  await presets.get();
 
   it("state first: the same text as the app's hash, its view kept", () => {
     const r = resolveScene(encodeState(scene), "fig6-tensions");

@@ -1,6 +1,7 @@
 import { describe, expect, it } from "vitest";
 import { decodeState, encodeState, findPreset, makeCurveState as C, makeScene as S } from "../../src/state/index.js";
 import { elementSnippet, htmlText, iframeSnippet, sceneTitle } from "../../src/ui/embed-code.js";
+import { presets } from "../../src/ui/on-demand.js";
 
 const scene = S([C("catmullRom", [[1, 1], [2.5, 4.5], [4.5, 5], [6, 2]])]);
 const state = encodeState(scene);
@@ -53,8 +54,12 @@ describe("embed snippets", () => {
     expect(attrs(frame, "iframe")).not.toHaveProperty("onload");
   });
 
-  it("titles a preset by its title, other scenes by their families", () => {
-    expect(sceneTitle(findPreset("fig6-tensions")!.scene())).toBe(findPreset("fig6-tensions")!.title);
+  it("titles a preset by its title once the tutorial scenes have arrived, other scenes by their families", async () => {
+    const fig6 = findPreset("fig6-tensions")!;
+    // Before the scenes are fetched, a preset's scene is described like any other.
+    expect(sceneTitle(fig6.scene())).toBe("Interactive curve: Cardinal");
+    await presets.get();
+    expect(sceneTitle(fig6.scene())).toBe(fig6.title);
     expect(sceneTitle(S([C("bezier", [[0, 0], [1, 1]]), C("bspline", [[0, 0], [1, 1]]), C("bezier", [[0, 0], [1, 1]])]))).toBe("Interactive curve: Bézier (one segment), B-spline");
     expect(sceneTitle(S([]))).toBe("Interactive curve");
   });
