@@ -6,6 +6,7 @@
  */
 import { decodeState } from "../../src/state/codec.js";
 import { mountLab } from "../../src/ui/lab.js";
+import { PresetsMenu } from "../../src/ui/presets-menu.js";
 import pageCss from "../../src/ui/page.css?inline";
 
 const sheet = new CSSStyleSheet();
@@ -14,5 +15,5 @@ document.adoptedStyleSheets = [...document.adoptedStyleSheets, sheet];
 
 const root = document.getElementById("app");
 const r = decodeState(location.hash);
-if (root) mountLab(root, r.ok ? { scene: r.scene } : {});
+if (root) mountLab(root, { ...(r.ok ? { scene: r.scene } : {}), scenesMenu: (ctx) => new PresetsMenu(ctx) });
 if (!r.ok) console.error(`curvelab bench: ${r.error}`);

@@ -15,6 +15,7 @@ import { download, fileText, readSceneFile, sceneJson } from "./files.js";
 import { defaultScene, mountLab, type LabHandle } from "./lab.js";
 import { MenuButton } from "./menu-button.js";
 import { loadFailed, onDemand } from "./on-demand.js";
+import { PresetsMenu } from "./presets-menu.js";
 import { hashText, planStart, sameWork } from "./start.js";
 
 /** Quiet time after the last change before the address bar and the saved scene are updated. */
@@ -200,6 +201,7 @@ export function startApp(root: HTMLElement): AppHandle {
   lab = mountLab(root, {
     ...(plan.scene ? { scene: plan.scene } : {}),
     actions: [copyLink, copyEmbed, file.el, picker, status],
+    scenesMenu: (ctx) => new PresetsMenu(ctx),
     onChange: changed,
   });
   const handle = lab;

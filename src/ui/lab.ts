@@ -31,7 +31,7 @@ import { loadFailed, onDemand, presets } from "./on-demand.js";
 import { ParamBar } from "./param-bar.js";
 import { Store } from "./store.js";
 import { initTheme, themePalette, type ThemeChoice } from "./theme.js";
-import { Toolbar } from "./toolbar.js";
+import { Toolbar, type ScenesMenu } from "./toolbar.js";
 import css from "./styles.css?inline";
 
 export interface LabOptions {
@@ -56,6 +56,11 @@ export interface LabOptions {
   readonly actions?: readonly Node[];
   /** Frame the scene once the layout has settled, instead of keeping its view. */
   readonly fit?: boolean;
+  /**
+   * Makes the "Tutorial scenes" menu of a lab that is not embedded (the app page passes
+   * `(ctx) => new PresetsMenu(ctx)`); without it the bar has no scenes menu.
+   */
+  readonly scenesMenu?: (ctx: LabContext) => ScenesMenu;
 }
 
 export interface LabHandle {
@@ -214,7 +219,7 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
     blending.repaint();
     invalidate();
   }, options.theme);
-  const toolbar = new Toolbar(ctx, () => theme.toggle(), () => theme.current(), options.actions);
+  const toolbar = new Toolbar(ctx, () => theme.toggle(), () => theme.current(), options.actions, options.scenesMenu);
   const notes = new Notes(embedded, invalidate, () => {
     if (!destroyed) messages.show(loadFailed("The notes of this tutorial scene", "presets"));
   });
@@ -231,11 +236,7 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
   const labSlot = panel("Constraint lab", "cl-lab-panel is-loading");
   labSlot.el.hidden = true;
   const labStatus = h("p", { class: "cl-hint", role: "status" });
-  const labRetry = h("button", { type: "button", class: "cl-btn cl-btn-small", hidden: true, onclick: () => {
-    labLoad = "idle";
-    invalidate();
-  } }, "Try again");
-  labSlot.body.append(labStatus, labRetry);
+  labSlot.body.append(labStatus);
   function updateLab(scene: Scene, show: boolean): void {
     if (lab) return lab.update(scene, show);
     labSlot.el.hidden = !show;
@@ -261,9 +262,8 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
       );
     }
     const failed = labLoad === "failed";
-    setText(labStatus, failed ? "The constraint lab could not be loaded: the connection may be down, or the site was updated since this page was opened." : "Loading the constraint lab…");
+    setText(labStatus, failed ? "The constraint lab could not be loaded: the connection may be down, or the site was updated since this page was opened. Reload the page to try again; your scene is kept." : "Loading the constraint lab…");
     labStatus.setAttribute("role", failed ? "alert" : "status");
-    labRetry.hidden = !failed;
   }
 
   const panelToggles = new Map<PanelId, HTMLButtonElement>();

@@ -5,8 +5,9 @@
  *
  * `get()` starts the download once and returns the module; `now()` gives it synchronously
  * once it has arrived (null before), so drawing code can ask without waiting. A failed
- * download is not remembered: the next `get()` tries again, and the caller shows
- * `loadFailed(...)` instead of a broken part.
+ * download is not remembered here, so the next `get()` asks again; but browsers may keep the
+ * failure of a module URL for the life of the page, so the caller shows `loadFailed(...)`,
+ * which asks for a reload, in place of the missing part.
  */
 import type * as PresetsModule from "../state/presets.js";
 import type { LabMessage } from "./messages.js";
@@ -45,6 +46,6 @@ export function loadFailed(what: string, id: string): LabMessage {
     kind: "error",
     id,
     title: `${what} could not be loaded.`,
-    text: "The connection may be down, or the site was updated since this page was opened. Try again, or reload the page.",
+    text: "The connection may be down, or the site was updated since this page was opened. Reload the page to try again; your scene is kept.",
   };
 }

@@ -1,8 +1,9 @@
 /**
  * The "Tutorial scenes" menu: every preset, grouped (Figures, Exercises, Ideas), each with
  * its title and section. A menu button opens it; arrow keys move through the items, Escape
- * closes it. The scenes are fetched on demand (./on-demand.ts) the first time the menu opens
- * (or the pointer comes near its button); until they have arrived the menu says so.
+ * closes it. The scenes are not part of the page's first download (./on-demand.ts): the menu
+ * fetches them once the page is idle after its first drawing, or sooner when the pointer or
+ * the focus comes to its button; a menu opened before they have arrived says so.
  */
 import type { Preset } from "../state/presets.js";
 import type { LabContext } from "./context.js";
@@ -31,13 +32,23 @@ export class PresetsMenu {
     this.#status = h("p", { class: "cl-menu-status", role: "status" }, "Loading the tutorial scenes…");
     this.#menu = h("div", { class: "cl-menu", id, role: "menu", "aria-label": "Tutorial scenes", "aria-busy": "true", hidden: true }, this.#status);
     this.el = h("div", { class: "cl-menu-wrap" }, this.#button, this.#menu);
-    // A pointer on its way to the button is a good moment to start the download.
-    this.#button.addEventListener("pointerenter", () => void presets.get().catch(() => {}), { once: true });
+    // Failures here are silent: opening the menu asks again and explains.
+    const fetch = () => void presets.get().catch(() => {});
+    this.#button.addEventListener("pointerenter", fetch, { once: true });
+    this.#button.addEventListener("focus", fetch, { once: true });
+    const view = this.el.ownerDocument.defaultView;
+    if (view?.requestIdleCallback) view.requestIdleCallback(fetch, { timeout: 3000 });
+    else view?.setTimeout(fetch, 1000);
     this.#button.addEventListener("click", () => (this.#menu.hidden ? this.open() : this.close()));
     this.#button.addEventListener("keydown", (e) => {
       if (e.key === "ArrowDown") {
         e.preventDefault();
-        this.open();
+        if (this.#menu.hidden) this.open();
+        else this.#focusCurrent();
+      } else if (e.key === "Escape" && !this.#menu.hidden) {
+        // Focus is still on the button while the scenes are on their way.
+        e.preventDefault();
+        this.close(true);
       }
     });
     this.#menu.addEventListener("keydown", (e) => this.#key(e));
@@ -85,6 +96,7 @@ export class PresetsMenu {
       return;
     }
     this.#status.textContent = "Loading the tutorial scenes…";
+    this.#status.setAttribute("role", "status");
     this.#menu.setAttribute("aria-busy", "true");
     presets.get().then(
       (m) => {
@@ -93,7 +105,7 @@ export class PresetsMenu {
         if (!this.#menu.hidden) this.#focusCurrent();
       },
       () => {
-        this.#status.textContent = "The tutorial scenes could not be loaded: the connection may be down, or the site was updated since this page was opened. Close the menu and open it again to retry.";
+        this.#status.textContent = "The tutorial scenes could not be loaded: the connection may be down, or the site was updated since this page was opened. Reload the page to try again; your scene is kept.";
         this.#status.setAttribute("role", "alert");
         this.#menu.removeAttribute("aria-busy");
       },

@@ -7,12 +7,17 @@ import { FAMILY_LABELS, LIMITS, type CurveState, type Scene } from "../state/sce
 import { curveColor, type Palette } from "../render/palette.js";
 import type { LabContext } from "./context.js";
 import { h, setAttr, setText } from "./dom.js";
-import { PresetsMenu } from "./presets-menu.js";
+
+/** The "Tutorial scenes" menu (./presets-menu.ts), which the app page gives its lab. */
+export interface ScenesMenu {
+  readonly el: HTMLElement;
+  destroy(): void;
+}
 
 export class Toolbar {
   readonly el: HTMLElement;
-  /** The scenes menu (none when embedded). */
-  readonly menu: PresetsMenu | null;
+  /** The scenes menu (none when embedded, or when the page gave none). */
+  readonly menu: ScenesMenu | null;
   readonly #app: LabContext;
   readonly #chips: HTMLElement;
   readonly #undo: HTMLButtonElement;
@@ -25,11 +30,12 @@ export class Toolbar {
   /**
    * `actions` are extra controls placed before the undo buttons (the app's share and file
    * buttons, an embed's "Open in full app" link). An embedded lab has no brand and no scenes
-   * menu: the page around it chose the scene.
+   * menu: the page around it chose the scene. `menu` makes the scenes menu; it comes from
+   * the page, so that embeds do not download it.
    */
-  constructor(app: LabContext, onTheme: () => void, themeName: () => string, actions: readonly Node[] = []) {
+  constructor(app: LabContext, onTheme: () => void, themeName: () => string, actions: readonly Node[] = [], menu?: (app: LabContext) => ScenesMenu) {
     this.#app = app;
-    this.menu = app.embedded ? null : new PresetsMenu(app);
+    this.menu = app.embedded || !menu ? null : menu(app);
     const store = app.store;
     this.#chips = h("div", { class: "cl-chips", role: "group", "aria-label": "Curves" });
     this.#add = h("button", { type: "button", class: "cl-btn cl-btn-quiet cl-add-curve", title: "Add a curve", onclick: () => store.commit(addCurve(store.scene)) }, "+ Curve");
