@@ -18,7 +18,6 @@
 import type { PolyCurve } from "./polynomial.js";
 import { gaussRule } from "./gauss.js";
 import { rootsIn } from "./roots.js";
-import { binomial } from "./curves/bezier.js";
 
 /** Estimated ratio of the last Legendre coefficients to the mean at which a rule is trusted. */
 const TRUST = 1e-7;
@@ -28,6 +27,8 @@ const MAX_DEPTH = 50;
 const MAX_WORK = 2000;
 
 let rules: Float64Array[] | null = null;
+/** The cuts of a segment without cusps. */
+const WHOLE = [0, 1];
 const stack = new Float64Array(MAX_DEPTH + 1);
 
 /**
@@ -83,70 +84,45 @@ export class SegmentLengths {
 
   /**
    * 0, the cusps of segment s in (0, 1), 1. Only a segment whose rule failed on [0, 1] can
-   * have a cusp inside, and unless its hodograph keeps off the origin (#moving), its cusps are
-   * searched among the critical points of |f′|²: the roots of (|f′|²)′ = 2 Σ f′_c f″_c at which
-   * the speed is 0 up to rounding. Found on first use and kept.
+   * have a cusp inside; its cusps are searched among the critical points of |f′|²: the roots
+   * of (|f′|²)′ = 2 Σ f′_c f″_c at which the speed is 0 up to rounding. Found on first use and
+   * kept; every other segment shares WHOLE.
    */
   cuts(s: number): readonly number[] {
+    if (this.#rough[s] !== 1) return WHOLE;
     let cuts = this.#cuts.get(s);
     if (cuts) return cuts;
     cuts = [0];
-    if (this.#rough[s] === 1 && !this.#moving(s)) {
-      const c = this.#c, dim = c.dimension, n = c.degree, base = s * (n + 1) * dim, a = c.coef;
-      const dq = new Array<number>(Math.max(1, 2 * n - 2)).fill(0);
-      for (let k = 0; k < dim; k++) {
-        for (let i = 1; i <= n; i++) for (let j = 2; j <= n; j++) dq[i + j - 3]! += i * j * (j - 1) * a[base + i * dim + k]! * a[base + j * dim + k]!;
-      }
-      const size = this.#size(s);
-      for (const r of rootsIn(dq, 0, 1)) if (r > 1e-12 && r < 1 - 1e-12 && this.speed(s, r) <= 1e-9 * size) cuts.push(r);
+    const c = this.#c, dim = c.dimension, n = c.degree, base = s * (n + 1) * dim, a = c.coef;
+    const dq = new Array<number>(Math.max(1, 2 * n - 2)).fill(0);
+    for (let k = 0; k < dim; k++) {
+      for (let i = 1; i <= n; i++) for (let j = 2; j <= n; j++) dq[i + j - 3]! += i * j * (j - 1) * a[base + i * dim + k]! * a[base + j * dim + k]!;
     }
+    const size = this.#size(s);
+    for (const r of rootsIn(dq, 0, 1)) if (r > 1e-12 && r < 1 - 1e-12 && this.speed(s, r) <= 1e-9 * size) cuts.push(r);
     cuts.push(1);
     this.#cuts.set(s, cuts);
     return cuts;
-  }
-
-  /**
-   * Whether f′ of segment s certainly has no zero on [0, 1]: when some direction v has
-   * v·b_j > 0 for every Bernstein coefficient b_j of f′, v·f′ > 0 throughout (f′ is a convex
-   * combination of them). v starts as the sum of their directions; each coefficient found
-   * on the wrong side is added to it, a few times (a perceptron).
-   */
-  #moving(s: number): boolean {
-    const c = this.#c, dim = c.dimension, m = c.degree - 1, base = s * (m + 2) * dim;
-    if (m < 1) return true; // a constant f′: the rule was exact on [0, 1]
-    // b_j = Σ_{r≤j} C(j, r)/C(m, r) · (r + 1)·a_(r+1), then scaled to unit length.
-    const b: number[][] = [];
-    const v = new Array<number>(dim).fill(0);
-    for (let j = 0; j <= m; j++) {
-      const bj = new Array<number>(dim).fill(0);
-      for (let r = 0; r <= j; r++) {
-        const w = ((r + 1) * binomial(j, r)) / binomial(m, r);
-        for (let k = 0; k < dim; k++) bj[k]! += w * c.coef[base + (r + 1) * dim + k]!;
-      }
-      const len = Math.hypot(...bj);
-      if (!(len > 0)) return false;
-      for (let k = 0; k < dim; k++) v[k]! += (bj[k]! /= len);
-      b.push(bj);
-    }
-    for (let it = 0; it < 8; it++) {
-      const wrong = b.find((bj) => bj.reduce((acc, x, k) => acc + x * v[k]!, 0) <= 1e-9 * Math.hypot(...v));
-      if (!wrong) return true;
-      for (let k = 0; k < dim; k++) v[k]! += wrong[k]!;
-    }
-    return false;
   }
 
   /** Σ |coefficients of f′| of segment s: the size of the speed's rounding noise, over ε. */
   #size(s: number): number {
     const c = this.#c, dim = c.dimension, n = c.degree, base = s * (n + 1) * dim;
     let size = 0;
-    for (let i = dim; i <= n * dim; i++) size += Math.floor(i / dim) * Math.abs(c.coef[base + i]!);
+    for (let i = dim; i < (n + 1) * dim; i++) size += Math.floor(i / dim) * Math.abs(c.coef[base + i]!);
     return size;
   }
 
-  /** |f′(u)| of segment s (d/du, not d/dt), coordinate by coordinate. */
+  /**
+   * |f′(u)| of segment s (d/du, not d/dt), coordinate by coordinate: written out for the
+   * segments of planarRule, else through evalLocal.
+   */
   speed(s: number, u: number): number {
-    const c = this.#c;
+    const c = this.#c, k = this.#cubic;
+    if (k) {
+      const o = 8 * s, x = (3 * k[o + 6]! * u + 2 * k[o + 4]!) * u + k[o + 2]!, y = (3 * k[o + 7]! * u + 2 * k[o + 5]!) * u + k[o + 3]!;
+      return Math.sqrt(x * x + y * y);
+    }
     const v = c.evalLocal(s, u, 1, this.#v);
     let q = 0;
     for (let k = 0; k < c.dimension; k++) q += v[k]! * v[k]!;
@@ -206,7 +182,10 @@ export class SegmentLengths {
    * is known, to rel·segLen in length (segLen: the segment's length). Newton's method on the
    * length with the speed as its derivative: the first step from the known point (so it needs
    * no integral), each later one integrating only from the previous iterate; inside a
-   * shrinking bracket, bisecting when a step would leave it (flat speed).
+   * shrinking bracket, bisecting when a step would leave it (flat speed). The last step needs
+   * no integral either: the speed is Lipschitz with constant max|f″| ≤ (degree − 1)·#size, so
+   * a step δ from an iterate of known length misses the target by at most that · δ²/2, and
+   * once this is within the tolerance the step is returned as it stands.
    */
   invert(s: number, target: number, u0: number, l0: number, segLen: number, rel: number): number {
     let u = u0, l = l0;
@@ -229,7 +208,7 @@ export class SegmentLengths {
       l = lc;
     }
     let lo = u;
-    const start = u, startLen = l, end = hi;
+    const start = u, startLen = l, end = hi, bound = (this.#c.degree - 1) * this.#size(s);
     for (let i = 0; i < 100; i++) {
       const err = l - target;
       if (err > 0) hi = u;
@@ -241,8 +220,8 @@ export class SegmentLengths {
         // No usable Newton step: first assume an even speed over the piece; later, bisect.
         next = i === 0 && hiLen > startLen ? start + ((target - startLen) / (hiLen - startLen)) * (end - start) : 0.5 * (lo + hi);
         if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-      }
-      l += next > u ? this.length(s, u, next) : -this.length(s, next, u);
+      } else if (bound * (next - u) ** 2 <= 2 * tol) return next;
+      l += next > u ? this.#adaptive(s, u, next) : -this.#adaptive(s, next, u);
       u = next;
     }
     return u;
