@@ -19,8 +19,11 @@ import type { PolyCurve } from "./polynomial.js";
 import { gaussRule } from "./gauss.js";
 import { rootsIn } from "./roots.js";
 
-/** Estimated ratio of the last Legendre coefficients to the mean at which a rule is trusted. */
-const TRUST = 1e-7;
+/**
+ * Estimated ratio of the last Legendre coefficients to the mean at which a rule is trusted.
+ * The rule's relative error is then about the square of it (c_2n against c_(n−2)): ~1e-13.
+ */
+const TRUST = 3e-7;
 
 /** Levels of bisection, and rule applications per integral, beyond which estimates are taken as they stand. */
 const MAX_DEPTH = 50;
