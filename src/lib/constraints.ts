@@ -182,13 +182,13 @@ export function composeBasis(basis: Matrix, mix: Matrix): number[][] {
 }
 
 /** The constraint sets of the tutorial's cubic forms, in its order of controls. */
-export const CONSTRAINTS = Object.freeze({
+export const CONSTRAINTS = /* @__PURE__ */ Object.freeze({
   /** §3.3: f(0), f′(0), f(1), f′(1). */
-  hermite: Object.freeze([{ u: 0 }, { u: 0, derivative: 1 }, { u: 1 }, { u: 1, derivative: 1 }] as Constraint[]),
+  hermite: /* @__PURE__ */ Object.freeze([{ u: 0 }, { u: 0, derivative: 1 }, { u: 1 }, { u: 1, derivative: 1 }] as Constraint[]),
   /** §5.1: f(0), f′(0), f″(0), f(1). */
-  natural: Object.freeze([{ u: 0 }, { u: 0, derivative: 1 }, { u: 0, derivative: 2 }, { u: 1 }] as Constraint[]),
+  natural: /* @__PURE__ */ Object.freeze([{ u: 0 }, { u: 0, derivative: 1 }, { u: 0, derivative: 2 }, { u: 1 }] as Constraint[]),
   /** §3.1: f(0), f(1). */
-  line: Object.freeze([{ u: 0 }, { u: 1 }] as Constraint[]),
+  line: /* @__PURE__ */ Object.freeze([{ u: 0 }, { u: 1 }] as Constraint[]),
 });
 
 /** f, f′, …, f^(n) at u = 0: the Taylor constraints, whose C is diag(k!) and exactly invertible. */

@@ -59,30 +59,14 @@ function slack(t0: number, t1: number): number {
 
 /** n!/(n−m)!. */
 /**
- * The `order`-th derivatives in u of the n + 1 Bernstein polynomials of degree n at u:
- * n!/(n−k)! times the k-th forward differences of the degree-(n − k) polynomials, each of
- * which is built by the stable recurrence b_i ← (1 − u) b_i + u b_{i−1}.
+ * The `order`-th (≤ n) derivatives in u of the n + 1 Bernstein polynomials of degree n at u: the
+ * degree-(n − order) ones by the recurrence b_i ← (1 − u) b_i + u b_{i−1}, then `order` times
+ * d/du b_{i,d} = d (b_{i−1,d−1} − b_{i,d−1}).
  */
-function bernsteinDerivatives(n: number, order: number, u: number): Float64Array {
-  const out = new Float64Array(n + 1);
-  if (order > n) return out;
-  const m = n - order;
-  const low = new Float64Array(m + 1);
-  low[0] = 1;
-  for (let j = 1; j <= m; j++) {
-    for (let i = j; i >= 1; i--) low[i] = (1 - u) * low[i]! + u * low[i - 1]!;
-    low[0] = (1 - u) * low[0]!;
-  }
-  // d/du b_{i,m+1} = (m+1)(b_{i−1,m} − b_{i,m}), applied `order` times.
-  let cur = low;
-  for (let k = 1; k <= order; k++) {
-    const deg = m + k;
-    const next = new Float64Array(deg + 1);
-    for (let i = 0; i <= deg; i++) next[i] = deg * ((i > 0 ? cur[i - 1]! : 0) - (i < deg ? cur[i]! : 0));
-    cur = next;
-  }
-  out.set(cur);
-  return out;
+function bernsteinDerivatives(n: number, order: number, u: number): number[] {
+  let b = [1];
+  for (let d = 1; d <= n; d++) b = [...b, 0].map((x, i) => (d > n - order ? d * ((b[i - 1] ?? 0) - x) : (1 - u) * x + u * (b[i - 1] ?? 0)));
+  return b;
 }
 
 function falling(n: number, m: number): number {
@@ -316,38 +300,29 @@ export class PolyCurve implements Curve {
     const scaleT = derivative === 0 ? 1 : h ** -derivative;
     const out = new Float64Array(this.controlCount);
     const p = this.pieces[s]!;
-    if (p.window && this.bern) {
-      // In Bernstein form, as the curve itself is evaluated at this degree (see BERNSTEIN_ABOVE).
-      const b = bernsteinDerivatives(this.degree, derivative, u);
-      const mix = p.bezierMix;
-      const k = p.controls.length;
-      for (let a = 0; a < k; a++) {
-        let v = 0;
-        for (let i = 0; i < b.length; i++) v += b[i]! * (mix ? mix[i]![a]! : i === a ? 1 : 0);
-        out[p.window[a]!]! += v * (p.scale ? p.scale[a]! : 1) * scaleT;
-      }
-      return out;
-    }
+    // The row vector that multiplies the segment's matrix: [1 u … uⁿ] differentiated; above
+    // degree 4, the Bernstein polynomials differentiated, for the matrix that mixes the
+    // controls into Bézier points (see BERNSTEIN_ABOVE).
+    // (Above the degree every derivative is 0, which the power row gives.)
+    const bern = p.window && this.bern && derivative <= this.degree;
+    const rows = this.degree + 1;
+    const row = bern
+      ? bernsteinDerivatives(this.degree, derivative, u)
+      : Array.from({ length: rows }, (_, r) => (r < derivative ? 0 : falling(r, derivative) * u ** (r - derivative)));
     if (p.window) {
-      const rows = p.basis.length;
-      const k = p.controls.length;
-      for (let i = 0; i < k; i++) {
+      const m = bern ? p.bezierMix : p.basis;
+      p.controls.forEach((_, a) => {
         let v = 0;
-        for (let r = rows - 1; r >= derivative; r--) v = v * u + falling(r, derivative) * p.basis[r]![i]!;
-        out[p.window[i]!]! += v * (p.scale ? p.scale[i]! : 1) * scaleT;
-      }
+        row.forEach((x, i) => (v += x * (m ? m[i]![a]! : +(i === a))));
+        out[p.window![a]!]! += v * (p.scale ? p.scale[a]! : 1) * scaleT;
+      });
       return out;
     }
     // Global families: the coefficient of u^r for input j on every segment, from the same
     // construction run on the unit inputs e_j (the curve is linear in its inputs).
     const table = this.weightTable();
     const N = this.controlCount;
-    const rows = this.degree + 1;
-    for (let j = 0; j < N; j++) {
-      let v = 0;
-      for (let r = rows - 1; r >= derivative; r--) v = v * u + falling(r, derivative) * table[(s * rows + r) * N + j]!;
-      out[j] = v * scaleT;
-    }
+    for (let j = 0; j < N; j++) out[j] = scaleT * row.reduce((v, x, r) => v + x * table[(s * rows + r) * N + j]!, 0);
     return out;
   }
 
