@@ -117,7 +117,7 @@ const load = data.scenarios.find((s) => s.kind === "load");
 if (load) {
   detail.push(
     "",
-    `First draw in detail, ms after navigation (p50 / p95 / max): script loaded ${trio(load.scriptLoaded)}; DOMContentLoaded ${trio(load.domContentLoaded)}; JavaScript of the first frame ${trio(load.firstFrameJs)}.`,
+    `First draw in detail, ms after navigation (p50 / p95 / max): scripts loaded (those fetched before the first drawing) ${trio(load.scriptLoaded)}; DOMContentLoaded ${trio(load.domContentLoaded)}; JavaScript of the first frame ${trio(load.firstFrameJs)}.`,
   );
 }
 const m = data.machine;

@@ -361,7 +361,9 @@ test("first curve drawn after navigation", async ({ browser }) => {
         first: m?.startTime ?? NaN,
         frame: (m?.detail as { frame?: number } | null)?.frame ?? NaN,
         dcl: nav?.domContentLoadedEventEnd ?? NaN,
-        script: js.length ? Math.max(...js.map((r) => r.responseEnd)) : NaN,
+        // The scripts the first drawing waited for (chunks fetched on demand later, such as
+        // the tutorial scenes loaded while the page is idle, are not part of it).
+        script: Math.max(...js.map((r) => r.responseEnd).filter((t) => !(t > (m?.startTime ?? Infinity)))),
       };
     });
     first.push(r.first);
