@@ -15,7 +15,7 @@ import { finite, oneOf, points as checkPoints } from "./validate.js";
 /**
  * 'hermite': [p0, f′(0), p1, f′(1)] (the §3.3 order, tangents d/du); 'bezier': four control
  * points; 'bspline': four points of a uniform cubic B-spline segment; 'cardinal': the
- * four-point window of a cardinal segment with the given tension.
+ * four points that shape a cardinal segment with the given tension.
  */
 export type CubicForm = "hermite" | "bezier" | "bspline" | "cardinal";
 export const CUBIC_FORMS: readonly CubicForm[] = ["hermite", "bezier", "bspline", "cardinal"];

@@ -17,10 +17,10 @@ export interface PieceSpec {
   readonly controls: readonly (readonly number[])[];
   /**
    * Which curve input each control is, and by what factor: `controls[a] = scale[a] ·
-   * input[window[a]]`. Families whose controls depend on all inputs at once (the global
+   * input[inputIds[a]]`. Families whose controls depend on all inputs at once (the global
    * natural spline, the natural chain) leave it out and give the curve a `linear` rebuild.
    */
-  readonly window?: readonly number[];
+  readonly inputIds?: readonly number[];
   readonly scale?: readonly number[];
   /**
    * The segment's Bézier (Bernstein) control points, when the family knows them exactly.
@@ -304,17 +304,17 @@ export class PolyCurve implements Curve {
     // degree 4, the Bernstein polynomials differentiated, for the matrix that mixes the
     // controls into Bézier points (see BERNSTEIN_ABOVE).
     // (Above the degree every derivative is 0, which the power row gives.)
-    const bern = p.window && this.bern && derivative <= this.degree;
+    const bern = p.inputIds && this.bern && derivative <= this.degree;
     const rows = this.degree + 1;
     const row = bern
       ? bernsteinDerivatives(this.degree, derivative, u)
       : Array.from({ length: rows }, (_, r) => (r < derivative ? 0 : falling(r, derivative) * u ** (r - derivative)));
-    if (p.window) {
+    if (p.inputIds) {
       const m = bern ? p.bezierMix : p.basis;
       p.controls.forEach((_, a) => {
         let v = 0;
         row.forEach((x, i) => (v += x * (m ? m[i]![a]! : +(i === a))));
-        out[p.window![a]!]! += v * (p.scale ? p.scale[a]! : 1) * scaleT;
+        out[p.inputIds![a]!]! += v * (p.scale ? p.scale[a]! : 1) * scaleT;
       });
       return out;
     }

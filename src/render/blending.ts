@@ -3,7 +3,7 @@
  * curve's domain, their sum (partition of unity where it holds), the knots, and a cursor.
  *
  * The functions are read from the same per-segment basis matrices the evaluator uses
- * (column i of segment s's matrix is the polynomial that multiplies control window[i]),
+ * (column i of segment s's matrix is the polynomial that multiplies control inputIds[i]),
  * sampled at about three pixels per sample and never finer than a pixel, so the cost follows
  * the plot's width (down to one sample per segment when segments are narrower than a pixel). Families without per-segment windows (the global natural
  * spline, the natural chain) are sampled through `curve.weights(t)`. For B-splines the plot
@@ -114,14 +114,14 @@ export function blendingData(curve: PolyCurve, pixels: number, extent: BSplineEx
 
   extended(x0, d0);
   const b = curve.breaks;
-  const windowed = curve.pieces.every((p) => p.window !== undefined);
+  const windowed = curve.pieces.every((p) => p.inputIds !== undefined);
   if (windowed) {
     for (let s = 0; s < curve.segments; s++) {
       const p = curve.pieces[s]!;
       const t0 = b[s]!, t1 = b[s + 1]!;
       const K = samplesFor(t1 - t0);
-      const rows = p.basis.length, cols = p.window!.length;
-      const cont = p.window!.map((input) => rb.endsAt(input, t0));
+      const rows = p.basis.length, cols = p.inputIds!.length;
+      const cont = p.inputIds!.map((input) => rb.endsAt(input, t0));
       for (let q = 0; q <= K; q++) {
         const u = q / K, t = t0 + (t1 - t0) * u;
         let sum = 0;
@@ -129,8 +129,8 @@ export function blendingData(curve: PolyCurve, pixels: number, extent: BSplineEx
           let v = 0;
           for (let r = rows - 1; r >= 0; r--) v = v * u + p.basis[r]![i]!;
           v *= p.scale ? p.scale[i]! : 1;
-          if (inSum(p.window![i]!)) sum += v;
-          rb.push(p.window![i]!, t, v, q === 0 && !cont[i]);
+          if (inSum(p.inputIds![i]!)) sum += v;
+          rb.push(p.inputIds![i]!, t, v, q === 0 && !cont[i]);
         }
         rb.pushSum(t, sum);
       }

@@ -139,7 +139,7 @@ export function constraintCurve(s: CurveState): Curve {
   const mix = rows.some((r) => r.mix) ? rows.map((r, i) => r.mix ?? rows.map((_, j) => (i === j ? 1 : 0))) : undefined;
   const basis = basisMatrix(constraints, mix);
   return new PolyCurve({
-    pieces: [{ t0: 0, t1: 1, basis, controls: s.points, window: s.points.map((_, i) => i) }],
+    pieces: [{ t0: 0, t1: 1, basis, controls: s.points, inputIds: s.points.map((_, i) => i) }],
     degree: rows.length - 1,
     dimension: 2,
     controlCount: s.points.length,

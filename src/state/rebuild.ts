@@ -1,7 +1,7 @@
 /**
  * Rebuilding a curve after its points moved, without running its family's construction
  * again. Every windowed segment says which curve input each of its controls is and by what
- * factor (`controls[a] = scale[a] · input[window[a]]`, PolyCurve's PieceSpec), so when only
+ * factor (`controls[a] = scale[a] · input[inputIds[a]]`, PolyCurve's PieceSpec), so when only
  * positions changed and the basis matrices do not depend on positions, the new curve is the
  * old segments with new controls. A drag of one point of a 1000-point B-spline then costs
  * one pass over the coefficients instead of a new knot-span analysis.
@@ -69,7 +69,7 @@ export function rebuildMoved(prev: CurveState, prevBuilt: Built, next: CurveStat
   }
   const pieces: PieceSpec[] = [];
   for (const p of old.pieces) {
-    const w = p.window;
+    const w = p.inputIds;
     if (!w) return null;
     if (!w.some((j) => moved[j] === 1)) {
       pieces.push(p);

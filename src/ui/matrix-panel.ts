@@ -165,10 +165,10 @@ export class MatrixPanel {
     const controls = piece.controls;
     const n = basis.length; // degree + 1
     const k = controls.length;
-    const window = piece.window;
+    const inputIds = piece.inputIds;
     // The labels, the caption, B, C and u · B follow the segment's matrix and u, not its
     // controls: a drag that moves this segment's controls rewrites only p and f(u).
-    const segKey = [basis, window, piece.scale, u, j, t0, t1, desc, pal, c.family, c.points.length, c.constraints, inputOffsetKey(c), curve.segments];
+    const segKey = [basis, inputIds, piece.scale, u, j, t0, t1, desc, pal, c.family, c.points.length, c.constraints, inputOffsetKey(c), curve.segments];
     if (!segKey.every((x, i) => x === this.#segKey[i])) {
       const fresh = !this.#segKey.length || segKey.slice(0, 3).some((x, i) => x !== this.#segKey[i]) || segKey.slice(7).some((x, i) => x !== this.#segKey[7 + i]);
       this.#segKey = segKey;
@@ -179,19 +179,19 @@ export class MatrixPanel {
         midpointChain: [`f(${j})`, `p${sub(j + 1)}`],
       };
       this.#colLabels = controls.map((_, i) => {
-        if (!window) return globalLabels[c.family]?.[i] ?? `c${sub(i)}`;
-        const info = inputInfo(c, window[i]!);
+        if (!inputIds) return globalLabels[c.family]?.[i] ?? `c${sub(i)}`;
+        const info = inputInfo(c, inputIds[i]!);
         const sc = piece.scale?.[i] ?? 1;
         return sc !== 1 ? `${num(sc, 3)}·${info.label}` : info.label;
       });
       setText(
         this.#caption,
         `Segment ${j + 1} of ${curve.segments}, t ∈ [${num(t0, 3)}, ${num(t1, 3)}], u = ${num(u, 3)}` +
-          (window ? "" : " — a global family: this segment's controls are its own f, f′, … computed from every point"),
+          (inputIds ? "" : " — a global family: this segment's controls are its own f, f′, … computed from every point"),
       );
       const order = Array.from({ length: n }, (_, r) => (desc ? n - 1 - r : r));
       // B, C and the mix change with the segment's matrix (global families: with the segment).
-      if (fresh || !window) this.#matrices(c, basis, window ?? null, this.#colLabels, order, desc, n, k);
+      if (fresh || !inputIds) this.#matrices(c, basis, inputIds ?? null, this.#colLabels, order, desc, n, k);
       // f(u) = u · B · p: the power vector and u · B.
       const uvec = order.map((r) => u ** r);
       const w = Array.from({ length: k }, (_, i) => basis.reduce((s, row, r) => s + u ** r * row[i]!, 0));
@@ -204,9 +204,9 @@ export class MatrixPanel {
     setText(this.#formulaLines[3]![1], `(${num(p[0]!, 3)}, ${num(p[1]!, 3)})`);
   }
 
-  #matrices(c: CurveState, basis: PolyCurve["pieces"][number]["basis"], window: readonly number[] | null, colLabels: string[], order: number[], desc: boolean, n: number, k: number): void {
+  #matrices(c: CurveState, basis: PolyCurve["pieces"][number]["basis"], inputIds: readonly number[] | null, colLabels: string[], order: number[], desc: boolean, n: number, k: number): void {
     const pal = this.#app.palette();
-    const colColors = colLabels.map((_, i) => (window ? controlColor(pal, Math.max(0, inputInfo(c, window[i]!).point)) : ""));
+    const colColors = colLabels.map((_, i) => (inputIds ? controlColor(pal, Math.max(0, inputInfo(c, inputIds[i]!).point)) : ""));
     const B = desc ? reverseRows(basis) : basis;
     this.#B.set(order.map(power), colLabels, B.map((row) => row.map((x) => formatEntry(x))), colColors);
     // C: the lab's own constraint matrix (with its mix), or B⁻¹ when B is square and invertible.

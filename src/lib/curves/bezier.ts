@@ -75,9 +75,9 @@ function bezierPieces(pts: number[][], degree: number, segments: number): PieceS
   const basis = bezierBasis(degree);
   const pieces: PieceSpec[] = [];
   for (let k = 0; k < segments; k++) {
-    const window = Array.from({ length: degree + 1 }, (_, j) => k * degree + j);
-    const controls = window.map((i) => pts[i]!);
-    pieces.push({ t0: k, t1: k + 1, basis, controls, window, bezier: controls });
+    const inputIds = Array.from({ length: degree + 1 }, (_, j) => k * degree + j);
+    const controls = inputIds.map((i) => pts[i]!);
+    pieces.push({ t0: k, t1: k + 1, basis, controls, inputIds, bezier: controls });
   }
   return pieces;
 }

@@ -185,9 +185,9 @@ function spanPieces(pts: readonly (readonly number[])[], d: number, knots: reado
     }
     prevBasis = basis;
     [prev, cur] = [cur, prev];
-    const window = Array.from({ length: d }, (_, r) => j - d + 1 + r);
-    const controls = window.map((i) => pts[i]!);
-    const piece: PieceSpec = { t0: knots[j]!, t1: knots[j + 1]!, basis, controls, window: window.map((i) => i % inputs) };
+    const inputIds = Array.from({ length: d }, (_, r) => j - d + 1 + r);
+    const controls = inputIds.map((i) => pts[i]!);
+    const piece: PieceSpec = { t0: knots[j]!, t1: knots[j + 1]!, basis, controls, inputIds: inputIds.map((i) => i % inputs) };
     // High degrees are evaluated in Bernstein form (see BERNSTEIN_ABOVE): the span's Bézier
     // points are the blossom values f(u_j, …, u_j, u_{j+1}, …, u_{j+1}).
     if (d - 1 > BERNSTEIN_ABOVE) {
@@ -209,8 +209,8 @@ function spanPieces(pts: readonly (readonly number[])[], d: number, knots: reado
  * them): de Boor's algorithm with a different parameter at each level. With every argument
  * equal to t it is f(t).
  */
-function blossom(window: readonly (readonly number[])[], knots: readonly number[], d: number, j: number, args: readonly number[]): number[] {
-  let cur = window.map((q) => q.slice());
+function blossom(ctrl: readonly (readonly number[])[], knots: readonly number[], d: number, j: number, args: readonly number[]): number[] {
+  let cur = ctrl.map((q) => q.slice());
   for (let r = 1; r < d; r++) {
     const t = args[r - 1]!;
     const next: number[][] = [];

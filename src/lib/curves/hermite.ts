@@ -24,7 +24,7 @@ export function sharedHermiteBasis(): readonly (readonly number[])[] {
 
 /**
  * One Hermite-form segment from t0 to t1: controls [p_i, h·m_i, p_{i+1}, h·m_{i+1}], where
- * m are d/dt tangents and h = t1 − t0 turns them into d/du. `window` (optional) names the
+ * m are d/dt tangents and h = t1 − t0 turns them into d/du. `inputIds` (optional) names the
  * inputs these controls are.
  */
 export function hermitePiece(
@@ -34,7 +34,7 @@ export function hermitePiece(
   m0: readonly number[],
   p1: readonly number[],
   m1: readonly number[],
-  window?: readonly number[],
+  inputIds?: readonly number[],
 ): PieceSpec {
   const h = t1 - t0;
   return {
@@ -42,7 +42,7 @@ export function hermitePiece(
     t1,
     basis: sharedHermiteBasis(),
     controls: [p0.slice(), m0.map((x) => x * h), p1.slice(), m1.map((x) => x * h)],
-    ...(window ? { window, scale: [1, h, 1, h] } : {}),
+    ...(inputIds ? { inputIds, scale: [1, h, 1, h] } : {}),
   };
 }
 

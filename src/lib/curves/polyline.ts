@@ -20,7 +20,7 @@ export function polyline(points: readonly Point[]): PolyCurve {
   const basis = lineBasisCache;
   const pieces: PieceSpec[] = [];
   for (let k = 0; k + 1 < pts.length; k++) {
-    pieces.push({ t0: k, t1: k + 1, basis, controls: [pts[k]!, pts[k + 1]!], window: [k, k + 1] });
+    pieces.push({ t0: k, t1: k + 1, basis, controls: [pts[k]!, pts[k + 1]!], inputIds: [k, k + 1] });
   }
   return new PolyCurve({ pieces, degree: 1, dimension: pts[0]!.length, controlCount: pts.length });
 }

@@ -2,7 +2,7 @@
  * The machinery shared by the interpolating families whose tangents come from neighbouring
  * points (cardinal §5.3, Catmull-Rom, Kochanek–Bartels): every segment is a Hermite segment
  * whose tangents are linear combinations of a few points, so its basis matrix is the
- * Hermite basis times a "mix" over that window of points, B = C⁻¹ · mix (Section 3 with
+ * Hermite basis times a "mix" over those points, B = C⁻¹ · mix (Section 3 with
  * controls that enter as combinations). For a uniform cardinal spline this reproduces the
  * tutorial's cardinal matrix exactly.
  */
@@ -94,7 +94,7 @@ export interface TangentSplineSetup {
   readonly rule: TangentRule;
 }
 
-/** Builds the curve: one Hermite-form segment per non-empty span, controls = a window of points. */
+/** Builds the curve: one Hermite-form segment per non-empty span, controls = the points it depends on. */
 export function tangentSpline(setup: TangentSplineSetup): PolyCurve {
   const ends = oneOf(setup.ends, "ends", TANGENT_ENDS, "natural");
   const min = ends === "none" ? 4 : ends === "closed" ? 3 : 2;
@@ -127,13 +127,13 @@ export function tangentSpline(setup: TangentSplineSetup): PolyCurve {
       t0 = rule.outgoing(a, grid);
       t1 = rule.incoming(b, grid);
     }
-    // The window: every point the segment depends on, in order along the curve from p_{i−1}.
+    // Every point the segment depends on, in order along the curve from p_{i−1}.
     const keys = new Set<number>([a, b, ...t0.keys(), ...t1.keys()]);
     const offset = (k: number) => (ends === "closed" ? (k - (i - 1) + 2 * n) % n : k);
-    const window = [...keys].sort((x, y) => offset(x) - offset(y));
-    const col = new Map(window.map((k, j) => [k, j]));
+    const inputIds = [...keys].sort((x, y) => offset(x) - offset(y));
+    const col = new Map(inputIds.map((k, j) => [k, j]));
     const row = (c: Combo, f: number) => {
-      const r = new Array<number>(window.length).fill(0);
+      const r = new Array<number>(inputIds.length).fill(0);
       for (const [k, w] of c) r[col.get(k)!]! += f * w;
       return r;
     };
@@ -144,8 +144,8 @@ export function tangentSpline(setup: TangentSplineSetup): PolyCurve {
       t0: grid.t[i]!,
       t1: grid.t[i]! + h,
       basis: composeBasis(H, mix),
-      controls: window.map((k) => pts[k]!),
-      window,
+      controls: inputIds.map((k) => pts[k]!),
+      inputIds,
     });
   }
   if (pieces.length === 0) {
