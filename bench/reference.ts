@@ -185,3 +185,20 @@ export function maxDistance(a: ArrayLike<number>, b: ArrayLike<number>, points: 
   }
   return m;
 }
+
+/** Reference samples of each segment at j/per plus the end point, from a per-segment evaluator. */
+export function samplesOf(segments: number, per: number, at: (s: number, u: number) => Pt): Float64Array {
+  const out = new Float64Array(2 * (segments * per + 1));
+  let o = 0;
+  for (let s = 0; s < segments; s++) {
+    for (let j = 0; j < per; j++) {
+      const p = at(s, j / per);
+      out[o++] = p[0];
+      out[o++] = p[1];
+    }
+  }
+  const p = at(segments - 1, 1);
+  out[o++] = p[0];
+  out[o] = p[1];
+  return out;
+}

@@ -47,23 +47,6 @@ const SAMPLE_TOL = 1e-10;
 
 const ERR_POS = "max distance / extent";
 
-/** Reference samples of each segment at j/per plus the end point, from a per-segment evaluator. */
-function referenceSamples(segments: number, per: number, at: (s: number, u: number) => Pt): Float64Array {
-  const out = new Float64Array(2 * (segments * per + 1));
-  let o = 0;
-  for (let s = 0; s < segments; s++) {
-    for (let j = 0; j < per; j++) {
-      const p = at(s, j / per);
-      out[o++] = p[0];
-      out[o++] = p[1];
-    }
-  }
-  const p = at(segments - 1, 1);
-  out[o++] = p[0];
-  out[o] = p[1];
-  return out;
-}
-
 /** The sampling tasks shared by W1–W3 and W5 (everything but the peers). */
 function samplingCore(
   workload: string,
@@ -111,7 +94,7 @@ function w1(inputs: Inputs): Entry[] {
     const points = segs * per + 1;
     const size = extent(chain);
     const pieces = ref.segmentsOf(chain);
-    const reference = referenceSamples(segs, per, (s, u) => ref.deCasteljau(pieces[s]!, u));
+    const reference = ref.samplesOf(segs, per, (s, u) => ref.deCasteljau(pieces[s]!, u));
     const buf = new Float64Array(2 * points);
     const coef = base.bezierCoefficients(chain);
     const make = () => (segs === 1 ? bezier(chain) : bezierSpline(chain));
@@ -139,7 +122,7 @@ function w2(inputs: Inputs): Entry[] {
   const points = spans * per + 1;
   const knots = uniformKnots(n, 4);
   const size = extent(pts);
-  const reference = referenceSamples(spans, per, (s, u) => ref.bsplinePoint(pts, knots, 4, 3 + s + u));
+  const reference = ref.samplesOf(spans, per, (s, u) => ref.bsplinePoint(pts, knots, 4, 3 + s + u));
   const buf = new Float64Array(2 * points);
   const coef = base.bsplineCoefficients(pts);
   const make = () => bspline(pts, { order: 4, knots });
@@ -184,7 +167,7 @@ function w3(inputs: Inputs): Entry[] {
   const points = spans * per + 1;
   const size = extent(pts);
   for (const [id, alpha, label] of [["W3u", 0, "uniform"], ["W3c", 0.5, "centripetal"]] as const) {
-    const reference = referenceSamples(spans, per, (s, u) => ref.catmullRomPoint(pts[s]!, pts[s + 1]!, pts[s + 2]!, pts[s + 3]!, alpha, u));
+    const reference = ref.samplesOf(spans, per, (s, u) => ref.catmullRomPoint(pts[s]!, pts[s + 1]!, pts[s + 2]!, pts[s + 3]!, alpha, u));
     const buf = new Float64Array(2 * points);
     const coef = base.catmullRomCoefficients(pts, alpha);
     const make = () => catmullRom(pts, { alpha, ends: "none" });
@@ -317,7 +300,7 @@ function w5(inputs: Inputs): Entry[] {
   const samples = SIZES.w5Samples;
   const points = samples + 1;
   const size = extent(pts);
-  const reference = referenceSamples(1, samples, (_s, u) => ref.deCasteljau(pts, u));
+  const reference = ref.samplesOf(1, samples, (_s, u) => ref.deCasteljau(pts, u));
   const buf = new Float64Array(2 * points);
   const scaled = base.bernsteinScaled(pts);
   const curve = bezier(pts);

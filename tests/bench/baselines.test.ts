@@ -7,21 +7,7 @@ import * as ref from "../../bench/reference.js";
 
 const per = 8;
 
-function samples(segments: number, at: (s: number, u: number) => [number, number]): Float64Array {
-  const out = new Float64Array(2 * (segments * per + 1));
-  let o = 0;
-  for (let s = 0; s < segments; s++) {
-    for (let j = 0; j < per; j++) {
-      const p = at(s, j / per);
-      out[o++] = p[0];
-      out[o++] = p[1];
-    }
-  }
-  const p = at(segments - 1, 1);
-  out[o++] = p[0];
-  out[o] = p[1];
-  return out;
-}
+const samples = (segments: number, at: (s: number, u: number) => [number, number]) => ref.samplesOf(segments, per, at);
 
 describe("bench baselines agree with the slow references", () => {
   it("Horner on Bézier power coefficients = de Casteljau", () => {
