@@ -65,22 +65,29 @@ export class MenuButton {
   }
 
   #key(e: KeyboardEvent): void {
-    const list = this.#visible();
-    const i = list.indexOf(e.target as HTMLButtonElement);
-    const go = (k: number) => list[(k + list.length) % list.length]?.focus();
-    switch (e.key) {
-      case "ArrowDown": go(i + 1); break;
-      case "ArrowUp": go(i - 1); break;
-      case "Home": go(0); break;
-      case "End": go(list.length - 1); break;
-      case "Escape": this.close(true); break;
-      case "Tab": this.close(); return;
-      default: return;
-    }
-    e.preventDefault();
+    menuKey(e, this.#visible(), (focusButton) => this.close(focusButton));
   }
 
   destroy(): void {
     this.el.ownerDocument.removeEventListener("pointerdown", this.#outside, true);
   }
+}
+
+/**
+ * The keys of an open menu, shared by the menus of the app: arrows, Home and End move through
+ * `items`, Escape closes and gives the focus back to the menu's button, Tab closes.
+ */
+export function menuKey(e: KeyboardEvent, items: readonly HTMLButtonElement[], close: (focusButton: boolean) => void): void {
+  const i = items.indexOf(e.target as HTMLButtonElement);
+  const go = (k: number) => items[(k + items.length) % items.length]?.focus();
+  switch (e.key) {
+    case "ArrowDown": go(i + 1); break;
+    case "ArrowUp": go(i - 1); break;
+    case "Home": go(0); break;
+    case "End": go(items.length - 1); break;
+    case "Escape": close(true); break;
+    case "Tab": close(false); return;
+    default: return;
+  }
+  e.preventDefault();
 }

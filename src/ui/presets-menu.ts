@@ -8,6 +8,7 @@
 import type { Preset } from "../state/presets.js";
 import type { LabContext } from "./context.js";
 import { h, nextId } from "./dom.js";
+import { menuKey } from "./menu-button.js";
 import { presets } from "./on-demand.js";
 
 const GROUPS: Preset["group"][] = ["Figures", "Exercises", "Ideas"];
@@ -126,18 +127,7 @@ export class PresetsMenu {
   }
 
   #key(e: KeyboardEvent): void {
-    const i = this.#items.indexOf(e.target as HTMLButtonElement);
-    const go = (k: number) => this.#items[(k + this.#items.length) % this.#items.length]?.focus();
-    switch (e.key) {
-      case "ArrowDown": go(i + 1); break;
-      case "ArrowUp": go(i - 1); break;
-      case "Home": go(0); break;
-      case "End": go(this.#items.length - 1); break;
-      case "Escape": this.close(true); break;
-      case "Tab": this.close(); return;
-      default: return;
-    }
-    e.preventDefault();
+    menuKey(e, this.#items, (focusButton) => this.close(focusButton));
   }
 
   destroy(): void {
