@@ -7,7 +7,7 @@
  */
 import { encodeState, decodeState } from "../state/codec.js";
 import type { Scene } from "../state/scene.js";
-import { SceneStore, browserStorage } from "./autosave.js";
+import { SceneStore, browserStorage, notKeptMessage } from "./autosave.js";
 import { copyText } from "./clipboard.js";
 import { h } from "./dom.js";
 import { sceneTitle } from "./embed-code.js";
@@ -83,7 +83,24 @@ export function startApp(root: HTMLElement): AppHandle {
         /* the scene is still autosaved below */
       }
     }
-    saved.save(s);
+    save(s);
+  };
+  // ——— When the browser will not keep the scene ———
+  // Said once; if saving works again (a smaller scene fits), the notice goes, and a later
+  // refusal is said again.
+  let notKept: (() => void) | null = null;
+  let told = false;
+  const save = (s: Scene) => {
+    const ok = saved.save(s);
+    if (!ok && !told && lab) {
+      told = true;
+      notKept = lab.notify(notKeptMessage(saved.refusal ?? "unavailable"));
+    } else if (ok && told) {
+      told = false;
+      notKept?.();
+      notKept = null;
+      say("Your scene is kept in this browser again.");
+    }
   };
   let first = true;
   const changed = (s: Scene) => {
@@ -91,7 +108,7 @@ export function startApp(root: HTMLElement): AppHandle {
       first = false;
       // Opening the app changes nothing yet: a link that failed stays readable.
       if (written !== null) {
-        if (plan.source === "link") saved.save(s);
+        if (plan.source === "link") save(s);
         return;
       }
     }
@@ -113,8 +130,9 @@ export function startApp(root: HTMLElement): AppHandle {
       const link = linkFor(encodeState(s));
       // The clipboard is asked at once, while the click still counts as the user's gesture;
       // the dialog for copying by hand is fetched only if it refuses.
-      if (await copyText(link)) say("Link copied.");
-      else (await share())?.showCopyFallback(lab!.element, "Copy link", link);
+      const r = await copyText(link);
+      if (r.ok) say("Link copied.");
+      else (await share())?.showCopyFallback(lab!.element, "Copy link", link, r.reason);
     },
   }, "Copy link");
   const copyEmbed = h("button", {

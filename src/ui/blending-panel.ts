@@ -12,6 +12,7 @@ import { bsplineBasis } from "../lib/index.js";
 import { setT } from "../state/actions.js";
 import type { CurveState, Scene } from "../state/scene.js";
 import { blendingData, drawBlendingBase, drawBlendingOverlay, nearestFunction, plotT, type BlendingData, type BSplineExtent, type PlotLayout } from "../render/blending.js";
+import { backingStore, onPixelRatioChange } from "./canvas-size.js";
 import type { LabContext } from "./context.js";
 import { panel } from "./controls.js";
 import { h, num, setText } from "./dom.js";
@@ -61,6 +62,9 @@ export class BlendingPanel {
     this.el = p.el;
     this.#resize = new ResizeObserver((entries) => this.#measure(entries[entries.length - 1]));
     this.#resize.observe(this.#wrap);
+    this.#unwatchRatio = onPixelRatioChange(() => {
+      if (this.#layout.width > 0) this.#measure();
+    });
     this.#wrap.addEventListener("pointermove", (e) => this.#hover(e));
     this.#wrap.addEventListener("pointerleave", () => {
       if (this.#scrub === null) this.#app.setUi({ hoverT: null, highlight: -1 });
@@ -75,20 +79,23 @@ export class BlendingPanel {
     this.#wrap.addEventListener("pointercancel", () => (this.#scrub = null));
   }
 
+  readonly #unwatchRatio: () => void;
+
   destroy(): void {
     this.#resize.disconnect();
+    this.#unwatchRatio();
   }
 
   /** Sizes the canvases to the plot's box, read from the observer's entry (no layout forced). */
   #measure(entry?: ResizeObserverEntry): void {
     const box = entry?.borderBoxSize?.[0];
     const w = Math.round(box ? box.inlineSize : this.#wrap.getBoundingClientRect().width);
-    const dpr = Math.max(1, Math.min(4, globalThis.devicePixelRatio || 1));
-    if (w === this.#layout.width && dpr === this.#layout.dpr) return;
-    this.#layout = { ...this.#layout, width: w, dpr };
+    const store = backingStore(w, HEIGHT, globalThis.devicePixelRatio);
+    if (w === this.#layout.width && store.scale === this.#layout.dpr) return;
+    this.#layout = { ...this.#layout, width: w, dpr: store.scale };
     for (const c of [this.#base, this.#over]) {
-      c.width = Math.max(1, Math.round(w * dpr));
-      c.height = Math.round(HEIGHT * dpr);
+      c.width = store.width;
+      c.height = store.height;
       c.style.width = `${w}px`;
       c.style.height = `${HEIGHT}px`;
     }

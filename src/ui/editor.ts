@@ -23,6 +23,7 @@ import { changedSegments } from "../render/locality.js";
 import { controlColor, curveColor, type Palette } from "../render/palette.js";
 import { drawTicks } from "../render/ticks.js";
 import { toScreen, toWorld, type Viewport } from "../render/viewport.js";
+import { backingStore, onPixelRatioChange } from "./canvas-size.js";
 import type { LabContext } from "./context.js";
 import { h, nextId, num, setText } from "./dom.js";
 import { curveHandles, labVectors, moveHandle, type Handle } from "./handles.js";
@@ -105,11 +106,18 @@ export class Editor {
     this.canvas.addEventListener("keydown", (e) => this.#key(e));
     this.#resize = new ResizeObserver((entries) => this.#measure(entries[entries.length - 1]));
     this.#resize.observe(this.el);
+    // A new ratio leaves the box as it was, so the observer does not report it.
+    this.#unwatchRatio = onPixelRatioChange(() => {
+      if (this.#sized) this.#measure();
+    });
   }
+
+  readonly #unwatchRatio: () => void;
 
   destroy(): void {
     clearTimeout(this.#hintTimer);
     this.#resize.disconnect();
+    this.#unwatchRatio();
     this.#overlay?.destroy();
   }
 
@@ -121,14 +129,15 @@ export class Editor {
   #measure(entry?: ResizeObserverEntry): void {
     const box = entry?.borderBoxSize?.[0];
     const r = box ? { width: box.inlineSize, height: box.blockSize } : this.el.getBoundingClientRect();
-    const dpr = Math.max(1, Math.min(4, globalThis.devicePixelRatio || 1));
     const w = Math.max(1, Math.round(r.width)), hh = Math.max(1, Math.round(r.height));
-    if (w === this.#w && hh === this.#h && dpr === this.#dpr) return;
+    // At the device pixel ratio, or less where that would pass the browsers' limits (4K at 3).
+    const store = backingStore(w, hh, globalThis.devicePixelRatio);
+    if (w === this.#w && hh === this.#h && store.scale === this.#dpr) return;
     this.#w = w;
     this.#h = hh;
-    this.#dpr = dpr;
-    this.canvas.width = Math.round(w * dpr);
-    this.canvas.height = Math.round(hh * dpr);
+    this.#dpr = store.scale;
+    this.canvas.width = store.width;
+    this.canvas.height = store.height;
     this.canvas.style.width = `${w}px`;
     this.canvas.style.height = `${hh}px`;
     this.#sized = true;

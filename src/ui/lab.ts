@@ -150,7 +150,8 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
   // A scene that asks to be framed is fitted as soon as the canvas has a size, and fitted again
   // when the canvas changes size in the next few frames (panels and notes settle the layout
   // after a scene is loaded), unless the view was changed meanwhile by something other than
-  // the fit.
+  // the fit. The framing ends once the layout has settled (see autoFit), so that a window
+  // resized later, even to nothing and back, keeps its view.
   let fitIn = options.scene && !options.fit ? 0 : 3;
   let fitSize = "";
   let fitted: Scene["view"] | null = null;
@@ -332,9 +333,15 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
     return out;
   }
 
+  /**
+   * Whether the canvas can frame anything: fitView keeps a 48 px margin, so a canvas squeezed
+   * to a few pixels (a window made tiny for a moment) would zoom the scene out to nothing.
+   */
+  const framable = (vp: Viewport) => vp.width > 100 && vp.height > 100;
+
   function fit(): void {
     const vp = editor.viewport();
-    if (vp.width < 2) return;
+    if (!framable(vp)) return;
     store.replace(setView(store.scene, fitView(positions(store.scene), vp.width, vp.height)));
   }
 
@@ -348,7 +355,12 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
     if (!editor.sized) return false;
     const vp = editor.viewport();
     const size = `${vp.width}x${vp.height}`;
-    if (size === fitSize || vp.width < 2) return false;
+    if (size === fitSize || !framable(vp)) {
+      // Settled: the lab was ready before this frame, its notes are in, and the canvas kept
+      // the size it was framed for.
+      if (size === fitSize && app.dataset.ready === "true" && !notes.pending) fitIn = 0;
+      return false;
+    }
     fitSize = size;
     fit();
     fitted = store.scene.view;
@@ -413,7 +425,11 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
     // stays open until they are in.
     if (fitIn > 0 && editor.sized && !notes.pending) fitIn--;
     // Ready once everything has been drawn once, the parts fetched on demand included.
-    if (!first && app.dataset.ready !== "true" && !notes.pending && !(showLab && !lab && labLoad === "loading")) app.dataset.ready = "true";
+    if (!first && app.dataset.ready !== "true" && !notes.pending && !(showLab && !lab && labLoad === "loading")) {
+      app.dataset.ready = "true";
+      // One more frame, in which the framing sees the settled layout and ends.
+      if (fitIn > 0) invalidate();
+    }
     if (pendingFocus) {
       const name = pendingFocus;
       pendingFocus = null;

@@ -8,6 +8,9 @@ import { copyText } from "./clipboard.js";
 import { h, nextId } from "./dom.js";
 import { EMBED_HEIGHT, elementSnippet, iframeSnippet, type EmbedOptions } from "./embed-code.js";
 
+/** What to do when the clipboard refused: the text is selected. */
+const BY_HAND = "The text is selected: press Ctrl+C (⌘C) to copy it.";
+
 function codeBlock(label: string, text: () => string, onCopied: (what: string) => void): { el: HTMLElement; refresh(): void } {
   const id = nextId("cl-code");
   const area = h("textarea", { id, class: "cl-code", readonly: true, rows: label === "Element" ? 6 : 4, spellcheck: "false" });
@@ -16,19 +19,21 @@ function codeBlock(label: string, text: () => string, onCopied: (what: string) =
     type: "button",
     class: "cl-btn cl-btn-small",
     onclick: async () => {
-      const ok = await copyText(area.value, area.ownerDocument);
-      if (!ok) {
+      const r = await copyText(area.value);
+      if (!r.ok) {
         area.focus();
         area.select();
       }
-      note.textContent = ok ? "Copied." : "Press Ctrl+C (⌘C) to copy the selected text.";
-      if (ok) onCopied(label);
+      note.textContent = r.ok ? "Copied." : `${r.reason} ${BY_HAND}`;
+      note.classList.toggle("is-refused", !r.ok);
+      if (r.ok) onCopied(label);
     },
   }, `Copy ${label.toLowerCase()}`);
   area.addEventListener("focus", () => area.select());
   const refresh = () => {
     area.value = text();
     note.textContent = "";
+    note.classList.remove("is-refused");
   };
   refresh();
   return { el: h("div", {}, h("h3", {}, h("label", { for: id }, label)), area, h("div", { class: "cl-dialog-row" }, button, note)), refresh };
@@ -45,10 +50,10 @@ function dialogShell(root: HTMLElement, title: string, ...content: Node[]): HTML
   return dialog;
 }
 
-/** Shows text to copy by hand, selected. */
-export function showCopyFallback(root: HTMLElement, title: string, text: string): void {
+/** Shows text to copy by hand, selected, and why the copy did not happen (`reason`). */
+export function showCopyFallback(root: HTMLElement, title: string, text: string, reason: string): void {
   const block = codeBlock("Link", () => text, () => undefined);
-  const dialog = dialogShell(root, title, h("p", {}, "The browser did not allow copying. Select the text below and copy it."), block.el);
+  const dialog = dialogShell(root, title, h("p", { class: "cl-copy-refused" }, `${reason} ${BY_HAND}`), block.el);
   const area = dialog.querySelector("textarea");
   area?.focus();
   area?.select();
