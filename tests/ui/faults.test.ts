@@ -1,7 +1,7 @@
-import { describe, expect, it } from "vitest";
+import { afterEach, describe, expect, it, vi } from "vitest";
 import { makeCurveState as C, makeScene as S } from "../../src/state/index.js";
 import { AUTOSAVE_KEY, SceneStore, notKeptMessage, refusalOf } from "../../src/ui/autosave.js";
-import { MAX_CANVAS_AREA, MAX_CANVAS_SIDE, backingStore, drawingRatio } from "../../src/ui/canvas-size.js";
+import { MAX_CANVAS_AREA, MAX_CANVAS_SIDE, backingStore, drawingRatio, onPixelRatioChange } from "../../src/ui/canvas-size.js";
 import { copyText, refusalReason } from "../../src/ui/clipboard.js";
 
 describe("backing stores", () => {
@@ -43,6 +43,65 @@ describe("backing stores", () => {
     expect(drawingRatio(0.5)).toBe(1);
     expect(drawingRatio(2.625)).toBe(2.625);
     expect(drawingRatio(9)).toBe(4);
+  });
+});
+
+describe("the device pixel ratio as it changes", () => {
+  afterEach(() => vi.unstubAllGlobals());
+
+  /** A page whose ratio the test sets; its media queries fire "change" like a browser's. */
+  function fakePage(start: number) {
+    const page = { queries: [] as { media: string; target: EventTarget }[] };
+    vi.stubGlobal("devicePixelRatio", start);
+    vi.stubGlobal("matchMedia", (media: string) => {
+      const target = new EventTarget();
+      page.queries.push({ media, target });
+      return Object.assign(target, { media, matches: true });
+    });
+    return {
+      queries: page.queries,
+      change(ratio: number) {
+        vi.stubGlobal("devicePixelRatio", ratio);
+        const armed = page.queries.filter((q) => q.media !== `(resolution: ${ratio}dppx)`);
+        for (const q of armed) q.target.dispatchEvent(new Event("change"));
+      },
+    };
+  }
+
+  it("tells every listener, once per change, from one query that is armed again for the new ratio", () => {
+    const page = fakePage(1);
+    const a: number[] = [], b: number[] = [];
+    const stopA = onPixelRatioChange(() => a.push(globalThis.devicePixelRatio));
+    const stopB = onPixelRatioChange(() => b.push(globalThis.devicePixelRatio));
+    expect(page.queries.map((q) => q.media)).toEqual(["(resolution: 1dppx)"]);
+    page.change(2);
+    page.change(1.5);
+    expect(a).toEqual([2, 1.5]);
+    expect(b).toEqual([2, 1.5]);
+    expect(page.queries.map((q) => q.media)).toEqual(["(resolution: 1dppx)", "(resolution: 2dppx)", "(resolution: 1.5dppx)"]);
+    stopA();
+    page.change(3);
+    expect(a).toEqual([2, 1.5]);
+    expect(b).toEqual([2, 1.5, 3]);
+    stopB();
+    page.change(1);
+    expect(b).toEqual([2, 1.5, 3]);
+  });
+
+  it("keeps telling the others when one listener throws", () => {
+    const page = fakePage(1);
+    const errors = vi.spyOn(console, "error").mockImplementation(() => undefined);
+    const got: number[] = [];
+    const stopBad = onPixelRatioChange(() => {
+      throw new Error("broken canvas");
+    });
+    const stop = onPixelRatioChange(() => got.push(globalThis.devicePixelRatio));
+    page.change(2);
+    expect(got).toEqual([2]);
+    expect(errors).toHaveBeenCalledTimes(1);
+    stopBad();
+    stop();
+    errors.mockRestore();
   });
 });
 
