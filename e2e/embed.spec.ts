@@ -213,8 +213,10 @@ test("the iframe page opens the scene of its hash, and writes the reader's chang
   expect(frame!.height).toBe(page.viewportSize()!.height);
   const p = await pointAt(el, "Control point 2");
   await dragBy(page, p, 20, 20);
-  await expect.poll(() => new URL(page.url()).hash).not.toBe(`#${FIG5}`);
-  expect(new URL(page.url()).hash).toBe(`#${await el.evaluate((e) => (e as Lab).state)}`);
+  // The hash is written on a debounce, so it may first hold a state from the middle of the drag:
+  // wait until it holds the element's final state.
+  const final = async () => `#${await el.evaluate((e) => (e as Lab).state)}`;
+  await expect.poll(async () => (await final()) !== `#${FIG5}` && new URL(page.url()).hash === (await final())).toBe(true);
   expect(errors).toEqual([]);
 });
 
