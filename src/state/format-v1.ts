@@ -429,7 +429,8 @@ const BODY_AT = 5;
 /**
  * Version-1 text (what follows "1.") → a plain object in the Scene shape with every field
  * filled (omitted ones take the version-1 defaults), for repairScene to validate; or a message
- * when the text cannot be read at all. A problem confined to one field skips that field with a
+ * when the text cannot be read at all (a text that fails its check code and holds no readable
+ * curve counts as unreadable). A problem confined to one field skips that field with a
  * warning. Curves past `maxCurves` are not read. Linear in the text's length; never throws.
  */
 export function decodeV1(text: string, w: Warnings, maxCurves: number): { ok: true; raw: Record<string, unknown> } | { ok: false; error: string } {
@@ -441,7 +442,8 @@ export function decodeV1(text: string, w: Warnings, maxCurves: number): { ok: tr
     }
   }
   const body = text.slice(2);
-  if (text.slice(0, 2) !== checkCode(body)) {
+  const damaged = text.slice(0, 2) !== checkCode(body);
+  if (damaged) {
     w.add("This link does not match its check code: it may have been cut short or edited. What could be read is shown.");
   }
   const sections = body.split("~");
@@ -508,6 +510,11 @@ export function decodeV1(text: string, w: Warnings, maxCurves: number): { ok: tr
     const curve = decodeCurve(s, at, k, L, U, w);
     if (curve) curves.push(curve);
     at += s.length + 1;
+  }
+  // A damaged text with no curve in it is not worth opening over anyone's work: it is
+  // refused. (A link that matches its check code may hold no curve; that is a scene.)
+  if (damaged && curves.length === 0) {
+    return { ok: false, error: "This link is damaged: it does not match its check code, and no curve could be read from it." };
   }
   raw.curves = curves;
   return { ok: true, raw };
