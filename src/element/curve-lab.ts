@@ -13,7 +13,8 @@
  * costs only what is on screen. Styles live in its shadow root (constructable stylesheets, no
  * inline styles or scripts), so page styles do not leak in or out and a strict
  * Content-Security-Policy is no obstacle. A bad `state` shows the decoder's message inside
- * the element and touches nothing else on the page.
+ * the element and touches nothing else on the page; given to a running element, it leaves the
+ * scene on screen as it was, above the message.
  *
  * The tutorial scenes are fetched on demand (../ui/on-demand.ts): an element with a `preset`
  * starts their download when it connects and waits for them before it starts.
@@ -236,6 +237,14 @@ export class CurveLabElement extends Base {
       case "state":
         // The element's own news coming back (a page that stores it in the attribute) is not new.
         if (value !== null && value === this.#emitted) return;
+        // A running lab given a state it cannot show keeps the scene on screen and says why.
+        if (this.#lab && this.#phase === "running" && value !== null && value.trim() !== "") {
+          const r = decodeState(value);
+          if (!r.ok) {
+            this.#lab.notify({ kind: "error", id: "state", title: "The new scene could not be shown.", text: `${r.error} The scene on screen is unchanged.` });
+            return;
+          }
+        }
         this.#scene = null;
         break;
       case "preset":

@@ -16,7 +16,8 @@ export function sceneJson(scene: Scene): string {
 
 /**
  * A scene from the text of a file. JSON that is not an object with a list of curves is
- * refused (it is some other file), rather than opened as an empty scene over the user's work.
+ * refused (it is some other file), and so is a list of curves none of which can be read,
+ * rather than opened as an empty scene over the user's work. (An empty list is a scene.)
  */
 export function readSceneFile(text: string): SceneResult {
   if (text.length > MAX_SCENE_FILE) return { ok: false, error: `This file is too large to be a scene (${Math.round(text.length / 1024)} KB).` };
@@ -29,7 +30,14 @@ export function readSceneFile(text: string): SceneResult {
   if (typeof value !== "object" || value === null || Array.isArray(value) || !Array.isArray((value as { curves?: unknown }).curves)) {
     return { ok: false, error: "This JSON file is not a curvelab scene: it has no list of curves." };
   }
-  return repairScene(value);
+  const r = repairScene(value);
+  // A file whose curves are all unreadable would open as an empty scene over the user's work.
+  const listed = (value as { curves: unknown[] }).curves.length;
+  if (r.ok && listed > 0 && r.scene.curves.length === 0) {
+    const why = r.warnings.find((w) => w.startsWith("Curve ")) ?? "";
+    return { ok: false, error: `${listed === 1 ? "The file's one curve could not be read" : `None of the file's ${listed} curves could be read`}${why ? ` (${why.replace(/\.$/, "")})` : ""}.` };
+  }
+  return r;
 }
 
 /** Offers `blob` as a download named `name`. */

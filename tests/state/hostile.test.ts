@@ -105,7 +105,6 @@ describe("JSON files", () => {
   const deepObject = (n: number) => `${'{"a":'.repeat(n)}1${"}".repeat(n)}`;
   it.each([
     ["an unknown field", `{"curves":[],"x":${deep(100_000)}}`],
-    ["the list of curves", `{"curves":${deep(100_000)}}`],
     ["a curve's points", `{"curves":[{"family":"bezier","points":${deep(100_000)}}]}`],
     ["a curve's colour", `{"curves":[${JSON.stringify(bezier).replace(/}$/, `,"color":${deep(100_000)}}`)}]}`],
     ["the view", `{"curves":[],"view":${deepObject(100_000)}}`],
@@ -113,6 +112,11 @@ describe("JSON files", () => {
     const r = quick(3000, () => readSceneFile(text));
     expect(r.ok).toBe(true);
     expect(r.ok && repairScene(r.scene)).toEqual({ ok: true, scene: r.ok && r.scene, warnings: [] });
+  });
+
+  it("JSON nested 100 000 levels deep as the list of curves is refused: no curve can be read from it", () => {
+    const r = quick(3000, () => readSceneFile(`{"curves":${deep(100_000)}}`));
+    expect(r).toEqual({ ok: false, error: "The file's one curve could not be read (Curve 1 is a list, not an object; it was left out)." });
   });
 
   it("a 10 MB file is refused before it is parsed", () => {

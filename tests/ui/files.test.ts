@@ -10,12 +10,17 @@ describe("scene files", () => {
     expect(r).toEqual({ ok: true, scene, warnings: [] });
   });
 
+  it("a scene with no curves is a scene", () => {
+    expect(readSceneFile(sceneJson(S([])))).toEqual({ ok: true, scene: S([]), warnings: [] });
+  });
+
   const refused: [string, string, RegExp][] = [
     ["not JSON", "<svg></svg>", /not JSON/],
     ["JSON of another kind", `{"name": "package", "version": "1.0.0"}`, /no list of curves/],
     ["a list", "[1, 2, 3]", /no list of curves/],
     ["null", "null", /no list of curves/],
     ["curves that are not a list", `{"curves": {"0": {}}}`, /no list of curves/],
+    ["curves none of which can be read", `{"curves": [1, "two", {"family": "spiral"}]}`, /None of the file's 3 curves could be read \(Curve 1 is 1/],
   ];
   it.each(refused)("refuses %s, with a reason", (_, text, why) => {
     const r = readSceneFile(text);
