@@ -26,17 +26,27 @@ test.afterAll(async () => {
   await server?.close();
 });
 
-/** Records CSP violations from the first script on, in the page and in its frames. */
+/**
+ * Records CSP violations from the first script on, in the page and in its frames. Each one is
+ * sent to the test as it happens, so that those of a document the page has since navigated
+ * away from are counted too.
+ */
 async function watchViolations(page: Page): Promise<() => Promise<string[]>> {
+  const seen: string[] = [];
+  await page.exposeBinding("__cspViolation", ({ frame }, text: string) => {
+    seen.push(`${text} (in ${frame.url()})`);
+  });
   await page.addInitScript(() => {
-    const w = window as unknown as { __violations: string[] };
-    w.__violations = [];
-    document.addEventListener("securitypolicyviolation", (e) => w.__violations.push(`${e.violatedDirective} ${e.blockedURI} ${e.sourceFile}:${e.lineNumber}`));
+    document.addEventListener(
+      "securitypolicyviolation",
+      (e) => (window as unknown as { __cspViolation: (s: string) => void }).__cspViolation(`${e.violatedDirective} ${e.blockedURI} ${e.sourceFile}:${e.lineNumber}`),
+      true,
+    );
   });
   return async () => {
-    const all: string[] = [];
-    for (const f of page.frames()) all.push(...(await f.evaluate(() => (window as unknown as { __violations?: string[] }).__violations ?? []).catch(() => [])));
-    return all;
+    // A round trip to every frame, so that reports already sent have arrived.
+    for (const f of page.frames()) await f.evaluate(() => 0).catch(() => 0);
+    return seen.slice();
   };
 }
 
@@ -89,8 +99,12 @@ test("the app: loads, edits, shares, with no violation", async ({ page, context 
   // The copied link opens the scene from the built site too.
   const link = await page.evaluate(() => navigator.clipboard.readText());
   const fresh = await page.context().browser()!.newPage();
+  const freshErrors = watchErrors(fresh);
+  const freshViolations = await watchViolations(fresh);
   await fresh.goto(link);
   await expect(fresh.getByRole("heading", { name: /Figure 7/ })).toBeVisible();
+  expect(await freshViolations()).toEqual([]);
+  expect(freshErrors).toEqual([]);
   await fresh.close();
   expect(await violations()).toEqual([]);
   expect(errors).toEqual([]);
