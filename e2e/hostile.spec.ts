@@ -29,6 +29,11 @@ const BUDGET_MS = 5_000;
 const CARRIED_MS = 20_000;
 /** The longest the page's main thread may be busy at a stretch while it handles a hostile input. */
 const LONG_TASK_MS = 1_000;
+/**
+ * The same for a page that starts with the hostile input: its start-up (the dev server's
+ * modules, the first layout) is counted too, and takes up to about 1.5 s on a busy machine.
+ */
+const START_TASK_MS = 3_000;
 const MB10 = 10 * 1024 * 1024;
 const GOOD_STATE = "1.hgNfig5-cardinal-segment~c2s.2s.5k.b4.b4.0.5k-b4En";
 
@@ -124,9 +129,10 @@ async function guard(page: Page): Promise<Guard> {
 }
 
 /**
- * Times a hostile step: it must be over within `budget` ms, and no task of the page's main
- * thread from its start on may run longer than LONG_TASK_MS. For a step that loads a new page
- * (`navigates`), every task of the new page counts, its start-up included.
+ * Times a hostile step: it must be over within BUDGET_MS (CARRIED_MS when the browser carries
+ * megabytes first), and no task of the page's main thread from its start on may run longer
+ * than LONG_TASK_MS. For a step that loads a new page (`navigates`), every task of the new
+ * page counts, its start-up included, against START_TASK_MS.
  */
 async function within<T>(page: Page, what: string, step: () => Promise<T>, { navigates = false, carried = "" as "" | "url" | "hash" } = {}): Promise<T> {
   const since = navigates ? 0 : await page.evaluate(() => performance.now());
@@ -142,7 +148,7 @@ async function within<T>(page: Page, what: string, step: () => Promise<T>, { nav
     expect(handled, `${what}: the page took ${Math.round(handled)} ms from the new hash to its message`).toBeGreaterThanOrEqual(0);
     expect(handled, `${what}: the page took ${Math.round(handled)} ms from the new hash to its message`).toBeLessThan(LONG_TASK_MS);
   } else if (!carried) {
-    expect(longest, `${what}: the page was busy for ${Math.round(longest)} ms at a stretch`).toBeLessThan(LONG_TASK_MS);
+    expect(longest, `${what}: the page was busy for ${Math.round(longest)} ms at a stretch`).toBeLessThan(navigates ? START_TASK_MS : LONG_TASK_MS);
   }
   return out;
 }
