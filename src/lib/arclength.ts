@@ -7,7 +7,10 @@
 import type { Curve } from "./types.js";
 import { PolyCurve, toPolyCurve } from "./polynomial.js";
 import { SegmentLengths } from "./lengths.js";
-import { finite, integer } from "./validate.js";
+import { buffer, finite, integer } from "./validate.js";
+
+/** The most points sampleByLength places, 2¹⁸: each is an inversion of the length (a few µs). */
+const MAX_LENGTH_SAMPLES = 2 ** 18;
 
 const tables = new WeakMap<PolyCurve, SegmentLengths>();
 
@@ -33,15 +36,10 @@ export function arcLength(curve: Curve, t0?: number, t1?: number): number {
   const b = t1 === undefined ? d1 : finite(t1, "t1");
   if (b < a) return -arcLength(curve, b, a);
   const tab = table(c);
-  if (a === d0 && b === d1) return tab.cumulative[c.segments]!;
+  if (a === d0 && b === d1) return tab.cumulative[c.segments]! * tab.unit;
   const sa = c.locate(a), sb = c.locate(b);
   const ua = c.local(sa, a), ub = c.local(sb, b);
-  if (sa === sb) return tab.length(sa, ua, ub);
-  return (
-    tab.length(sa, ua, 1) +
-    (tab.cumulative[sb]! - tab.cumulative[sa + 1]!) +
-    tab.length(sb, 0, ub)
-  );
+  return tab.unit * (sa === sb ? tab.length(sa, ua, ub) : tab.length(sa, ua, 1) + (tab.cumulative[sb]! - tab.cumulative[sa + 1]!) + tab.length(sb, 0, ub));
 }
 
 /**
@@ -50,12 +48,13 @@ export function arcLength(curve: Curve, t0?: number, t1?: number): number {
  */
 export function parameterAtLength(curve: Curve, s: number): number {
   const c = toPolyCurve(curve);
-  finite(s, "s");
   const tab = table(c);
   const total = tab.cumulative[c.segments]!;
   const eps = 1e-12 * Math.max(total, 1e-300);
-  if (s < -eps || s > total + eps) throw new RangeError(`s = ${s} is outside [0, ${total}], the curve's length`);
-  const target = Math.min(Math.max(s, 0), total);
+  // Lengths in the table's unit (see SegmentLengths.unit).
+  const v = finite(s, "s") / tab.unit;
+  if (v < -eps || v > total + eps) throw new RangeError(`s = ${s} is outside [0, ${total * tab.unit}], the curve's length`);
+  const target = Math.min(Math.max(v, 0), total);
   const k = segmentOfLength(tab.cumulative, target);
   const segLen = tab.cumulative[k + 1]! - tab.cumulative[k]!;
   const u = segLen > 0 ? tab.invert(k, target - tab.cumulative[k]!, 0, 0, segLen, 1e-14) : 0;
@@ -86,12 +85,9 @@ function segmentOfLength(cum: ArrayLike<number>, s: number): number {
  */
 export function sampleByLength(curve: Curve, count: number, out?: Float64Array): Float64Array {
   const c = toPolyCurve(curve);
-  integer(count, "count", 2);
   const dim = c.dimension;
-  const need = count * dim;
-  if (out !== undefined && !(out instanceof Float64Array)) throw new TypeError("out must be a Float64Array");
-  if (out && out.length < need) throw new RangeError(`out has ${out.length} entries; ${count} points of dimension ${dim} need ${need}`);
-  const res = out ?? new Float64Array(need);
+  integer(count, "count", 2, MAX_LENGTH_SAMPLES);
+  const res = buffer(out, count * dim, `${count} points of dimension ${dim}`);
   const tab = table(c);
   const total = tab.cumulative[c.segments]!;
   // Walk the segments once: each target starts from the previous solution.

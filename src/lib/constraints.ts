@@ -5,7 +5,7 @@
  */
 import type { Constraint, Matrix } from "./types.js";
 import { firstDependentRow, multiply, solve } from "./matrix.js";
-import { describe, finite } from "./validate.js";
+import { MAX_DEGREE, bounded, describe, finite, integer, points } from "./validate.js";
 
 /** Thrown when a set of constraints does not fix the polynomial (C is singular). */
 export class SingularConstraintsError extends Error {
@@ -37,7 +37,7 @@ function formatCoefficient(c: number): string {
 
 /** "f(0.5)", "f′(0)", "f″(1)", "f⁽³⁾(0)": how the UI and the messages name a constraint. */
 export function constraintLabel(c: Constraint): string {
-  const d = c.derivative ?? 0;
+  const d = constraint(c, "constraint");
   const primes = d === 0 ? "" : d === 1 ? "′" : d === 2 ? "″" : d === 3 ? "‴" : `⁽${superscript(d)}⁾`;
   return `f${primes}(${Number(c.u.toPrecision(6))})`;
 }
@@ -54,18 +54,24 @@ function fallingFactorial(k: number, d: number): number {
   return f;
 }
 
+/** Checks one constraint, `what` naming it; returns its derivative order. */
+function constraint(c: Constraint, what: string): number {
+  if (typeof c !== "object" || c === null) throw new TypeError(`${what} must be an object { u, derivative? }`);
+  finite(c.u, `${what}.u`);
+  const d = c.derivative ?? 0;
+  if (!Number.isInteger(d) || d < 0) {
+    throw new RangeError(`${what}.derivative must be a non-negative integer, got ${describe(d)}`);
+  }
+  return d;
+}
+
 function checkConstraints(constraints: readonly Constraint[]): void {
   if (!Array.isArray(constraints) || constraints.length === 0) {
     throw new TypeError(`constraints must be a non-empty array, got ${describe(constraints)}`);
   }
-  const n = constraints.length - 1;
+  const n = integer(constraints.length, "constraints.length", 1, MAX_DEGREE + 1) - 1;
   constraints.forEach((c, i) => {
-    if (typeof c !== "object" || c === null) throw new TypeError(`constraints[${i}] must be an object { u, derivative? }`);
-    finite(c.u, `constraints[${i}].u`);
-    const d = c.derivative ?? 0;
-    if (!Number.isInteger(d) || d < 0) {
-      throw new RangeError(`constraints[${i}].derivative must be a non-negative integer, got ${describe(d)}`);
-    }
+    const d = constraint(c, `constraints[${i}]`);
     if (d > n) {
       throw new RangeError(
         `constraints[${i}] asks for derivative ${d}, but ${constraints.length} constraints make a polynomial of degree ${n}, whose derivatives above ${n} vanish`,
@@ -81,7 +87,7 @@ function checkConstraints(constraints: readonly Constraint[]): void {
  */
 export function constraintMatrix(constraints: readonly Constraint[]): number[][] {
   checkConstraints(constraints);
-  return rows(constraints);
+  return bounded(rows(constraints), "constraintMatrix(constraints)");
 }
 
 /** The rows of C, for constraints already known to be well formed. */
@@ -132,7 +138,7 @@ export function basisMatrix(constraints: readonly Constraint[], mix?: Matrix): n
     // fallback keeps the error informative even if they were to disagree at the margin.
     throw new SingularConstraintsError(constraints, dep?.dependent ?? size - 1, dep?.on ?? [], dep?.coefficients ?? []);
   }
-  return b;
+  return bounded(b, "basisMatrix(constraints, mix)");
 }
 
 /**
@@ -157,6 +163,9 @@ function cleanZero(x: number): number {
  * given order with respect to u: `f^(d)(u) = Σ_i b_i^(d)(u) p_i`.
  */
 export function blending(basis: Matrix, u: number, derivative = 0): number[] {
+  points(basis, "basis", 0, "basis");
+  finite(u, "u");
+  integer(derivative, "derivative", 0);
   const rows = basis.length;
   const cols = rows === 0 ? 0 : basis[0]!.length;
   const out = new Array<number>(cols).fill(0);
@@ -165,7 +174,7 @@ export function blending(basis: Matrix, u: number, derivative = 0): number[] {
     const br = basis[r]!;
     for (let i = 0; i < cols; i++) out[i]! += w * br[i]!;
   }
-  return out;
+  return bounded(out, "blending(basis, u)");
 }
 
 /**
@@ -173,7 +182,7 @@ export function blending(basis: Matrix, u: number, derivative = 0): number[] {
  * uses for its B-spline matrix: the rows in reverse order.
  */
 export function reverseRows(basis: Matrix): number[][] {
-  return basis.map((row) => row.slice()).reverse();
+  return points(basis, "basis", 0, "basis").reverse();
 }
 
 /** `basisMatrix(constraints)` multiplied into an existing mix: B · M (used by the families). */
@@ -193,5 +202,7 @@ export const CONSTRAINTS = /* @__PURE__ */ Object.freeze({
 
 /** f, f′, …, f^(n) at u = 0: the Taylor constraints, whose C is diag(k!) and exactly invertible. */
 export function taylorConstraints(degree: number, u = 0): Constraint[] {
+  integer(degree, "degree", 0, MAX_DEGREE);
+  finite(u, "u");
   return Array.from({ length: degree + 1 }, (_, k) => ({ u, derivative: k }));
 }

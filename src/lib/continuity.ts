@@ -122,12 +122,12 @@ export function continuityAt(curve: Curve, t: number, tolerance = 1e-9): Continu
 export function curvature(curve: Curve, t: number): number {
   const c = toPolyCurve(curve);
   if (c.dimension < 2) throw new RangeError("curvature needs points with at least two coordinates");
-  const d1 = c.derivative(t, 1);
-  const d2 = c.derivative(t, 2);
-  const s2 = dot(d1, d1);
-  if (s2 === 0) return Infinity;
-  const s3 = s2 * Math.sqrt(s2);
-  if (c.dimension === 2) return (d1[0]! * d2[1]! - d1[1]! * d2[0]!) / s3;
-  const cross2 = Math.max(0, s2 * dot(d2, d2) - dot(d1, d2) ** 2);
-  return Math.sqrt(cross2) / s3;
+  // Both derivatives divided by the speed m, so that no square overflows or underflows:
+  // with the unit tangent d1 and d2 = f″/m, κ = (d1 × d2)/m.
+  const d = c.derivative(t, 1), m = norm(d);
+  if (m === 0) return Infinity;
+  const d1 = d.map((x) => x / m);
+  const d2 = c.derivative(t, 2).map((x) => x / m);
+  if (c.dimension === 2) return (d1[0]! * d2[1]! - d1[1]! * d2[0]!) / m;
+  return Math.sqrt(Math.max(0, dot(d2, d2) - dot(d1, d2) ** 2)) / m;
 }

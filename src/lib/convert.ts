@@ -10,7 +10,7 @@ import { bezierBasis } from "./curves/bezier.js";
 import { spanBasis } from "./curves/bspline.js";
 import { sharedHermiteBasis } from "./curves/hermite.js";
 import type { Point } from "./types.js";
-import { finite, oneOf, points as checkPoints } from "./validate.js";
+import { bounded, finite, oneOf, points as checkPoints } from "./validate.js";
 
 /**
  * 'hermite': [p0, f′(0), p1, f′(1)] (the §3.3 order, tangents d/du); 'bezier': four control
@@ -57,5 +57,5 @@ export function convertSegment(
   if (out === null) {
     throw new RangeError(`the ${to} form${to === "cardinal" ? ` with tension ${options.toTension ?? options.tension ?? 0}` : ""} cannot express every cubic: its basis matrix is singular`);
   }
-  return out;
+  return bounded(out, "convertSegment(controls)");
 }

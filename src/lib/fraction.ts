@@ -5,6 +5,7 @@
  * ulps), using the continued-fraction expansion of x, whose convergents are the best
  * rational approximations.
  */
+import { integer } from "./validate.js";
 
 export interface Fraction {
   /** Numerator, carrying the sign. */
@@ -49,6 +50,7 @@ export function fraction(x: number, maxDenominator = 10000, tolerance = 1e-12): 
  * equals it, the decimal rounded to `digits` significant digits. Uses the true minus sign.
  */
 export function formatEntry(x: number, digits = 4): string {
+  integer(digits, "digits", 1, 100);
   const f = fraction(x);
   let text: string;
   if (f) {

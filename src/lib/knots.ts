@@ -2,11 +2,12 @@
  * Knot-vector builders for the ways §6.3 of the tutorial handles the ends of a B-spline.
  * Each returns `count + order` knots for `count` control points.
  */
-import { finite, integer } from "./validate.js";
+import { checkKnots } from "./curves/bspline.js";
+import { MAX_COUNT, bounded, finite, integer } from "./validate.js";
 
 function check(count: number, order: number): void {
   integer(order, "order", 1);
-  integer(count, "count", 1);
+  integer(count, "count", 1, MAX_COUNT - order);
   if (count < order) throw new RangeError(`a B-spline of order ${order} needs at least ${order} control points, got ${count}`);
 }
 
@@ -19,7 +20,7 @@ export function uniformKnots(count: number, order: number, start = 0, step = 1):
   finite(start, "start");
   finite(step, "step");
   if (!(step > 0)) throw new RangeError(`step must be positive, got ${step}`);
-  return Array.from({ length: count + order }, (_, i) => start + i * step);
+  return bounded(Array.from({ length: count + order }, (_, i) => start + i * step), "uniformKnots(count, order, start, step)");
 }
 
 /**
@@ -38,13 +39,13 @@ export function clampedKnots(count: number, order: number, start = 0, end = coun
   for (let i = 0; i < order; i++) knots.push(start);
   for (let i = 1; i < spans; i++) knots.push(start + ((end - start) * i) / spans);
   for (let i = 0; i < order; i++) knots.push(end);
-  return knots;
+  return bounded(knots, "clampedKnots(count, order, start, end)");
 }
 
 /** Multiplicity of each distinct knot value, in order: [[value, count], …]. */
 export function knotMultiplicities(knots: readonly number[]): [number, number][] {
   const out: [number, number][] = [];
-  for (const k of knots) {
+  for (const k of checkKnots(knots)) {
     const last = out[out.length - 1];
     if (last && last[0] === k) last[1]++;
     else out.push([k, 1]);

@@ -15,7 +15,7 @@
  * expanded |f′|², which loses half the digits near a cusp); for planar segments of degree ≤ 3
  * around the centre of each pair of nodes, so that one pair shares most of the arithmetic.
  */
-import type { PolyCurve } from "./polynomial.js";
+import { PolyCurve } from "./polynomial.js";
 import { gaussRule } from "./gauss.js";
 import { rootsIn } from "./roots.js";
 
@@ -42,8 +42,14 @@ let trusted = false;
 
 /** Per-curve lengths: segment by segment, local u ∈ [0, 1]. */
 export class SegmentLengths {
-  /** cumulative[k]: the length of segments 0 … k − 1; cumulative[segments]: the total. */
+  /** cumulative[k]: the length of segments 0 … k − 1; cumulative[segments]: the total; in `unit`s. */
   readonly cumulative: number[];
+  /**
+   * The unit of every length here: 1, or for coefficients beyond 2^±300 the power of two
+   * nearest them, by which the curve is scaled (exactly) before it is measured, so that the
+   * squares in the speed neither overflow (1e300) nor underflow (1e-300).
+   */
+  readonly unit: number;
   readonly #c: PolyCurve;
   /**
    * Planar segments of degree ≤ 3 in the power basis, whose rule is written out: the
@@ -57,6 +63,14 @@ export class SegmentLengths {
   readonly #v: number[];
 
   constructor(c: PolyCurve) {
+    let m = 0;
+    for (const x of c.coef) m = Math.max(m, Math.abs(x));
+    const e = m ? Math.max(-1e3, Math.floor(Math.log2(m))) : 0;
+    this.unit = Math.abs(e) > 300 ? 2 ** e : 1;
+    if (this.unit !== 1) {
+      const k = (a: readonly (readonly number[])[]) => a.map((q) => q.map((x) => x * 2 ** -e));
+      c = new PolyCurve({ pieces: c.pieces.map((p) => ({ ...p, controls: k(p.controls), bezier: p.bezier && k(p.bezier) })), degree: c.degree, dimension: c.dimension, controlCount: c.controlCount });
+    }
     this.#c = c;
     const dim = c.dimension, deg = c.degree;
     if (dim === 2 && deg === 3) this.#cubic = c.coef;

@@ -3,8 +3,13 @@
  * plain arrays and O(n³) Gauss–Jordan elimination with partial pivoting are the right tools.
  */
 import type { Matrix } from "./types.js";
+import { bounded, integer, points } from "./validate.js";
+
+/** Checks a matrix argument: rows of one length, every entry finite (copies). */
+const rowsOf = (a: unknown, what: string) => points(a, what, 0, what);
 
 export function identity(n: number): number[][] {
+  integer(n, "n", 0, 4096);
   const m: number[][] = [];
   for (let i = 0; i < n; i++) {
     const row = new Array<number>(n).fill(0);
@@ -16,6 +21,8 @@ export function identity(n: number): number[][] {
 
 /** A · B. */
 export function multiply(a: Matrix, b: Matrix): number[][] {
+  rowsOf(a, "a");
+  rowsOf(b, "b");
   const n = a.length;
   const k = b.length;
   const m = k === 0 ? 0 : b[0]!.length;
@@ -32,10 +39,11 @@ export function multiply(a: Matrix, b: Matrix): number[][] {
     }
     out.push(row);
   }
-  return out;
+  return bounded(out, "multiply(a, b)");
 }
 
 export function transpose(a: Matrix): number[][] {
+  rowsOf(a, "a");
   const rows = a.length;
   const cols = rows === 0 ? 0 : a[0]!.length;
   const out: number[][] = [];
@@ -101,7 +109,8 @@ export function solve(a: Matrix, b: Matrix): number[][] | null {
 
 /** A⁻¹, or null when A is singular. */
 export function inverse(a: Matrix): number[][] | null {
-  return solve(a, identity(a.length));
+  const b = solve(rowsOf(a, "a"), identity(a.length));
+  return b && bounded(b, "inverse(a)");
 }
 
 /**

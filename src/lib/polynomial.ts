@@ -5,7 +5,7 @@
  * rule over a Float64Array.
  */
 import type { Curve, Segment } from "./types.js";
-import { finite, integer } from "./validate.js";
+import { bounded, finite, integer, points } from "./validate.js";
 
 /** One segment as a family describes it. */
 export interface PieceSpec {
@@ -108,7 +108,7 @@ export class PolyCurve implements Curve {
     for (let s = 0; s < n; s++) {
       const p = pieces[s]!;
       breaks[s] = p.t0;
-      if (!(p.t1 > p.t0)) throw new RangeError(`segment ${s} is empty: [${p.t0}, ${p.t1}]`);
+      if (!(p.t1 - p.t0 > 0 && p.t1 - p.t0 < Infinity)) throw new RangeError(`segment ${s} is empty or unbounded: [${p.t0}, ${p.t1}]`);
       if (s > 0 && p.t0 !== pieces[s - 1]!.t1) throw new RangeError(`segment ${s} does not start where segment ${s - 1} ends`);
       const { basis, controls } = p;
       const k = controls.length;
@@ -124,8 +124,12 @@ export class PolyCurve implements Curve {
       }
     }
     breaks[n] = pieces[n - 1]!.t1;
-    for (const x of coef) {
-      if (!Number.isFinite(x)) throw new RangeError("the curve's coefficients are not finite; the inputs are too large");
+    // Σ|a_r| of each segment bounds every partial sum of Horner's rule on [0, 1], so a finite
+    // one means a finite point() everywhere.
+    for (let s = 0, o = 0; s < n; s++) {
+      let sum = 0;
+      for (const e = o + rows * dimension; o < e; o++) sum += Math.abs(coef[o]!);
+      if (!(sum < Infinity)) throw new RangeError("the curve's coefficients are not finite; the inputs are too large");
     }
     let bern: Float64Array | null = null;
     if (degree > BERNSTEIN_ABOVE && pieces.every((p) => p.bezier && p.bezier.length === rows)) {
@@ -199,9 +203,10 @@ export class PolyCurve implements Curve {
     if (order > 0) {
       const h = this.breaks[s + 1]! - this.breaks[s]!;
       const f = h ** -order;
-      for (let c = 0; c < out.length; c++) out[c]! *= f;
+      // A zero stays zero where f overflows (orders above the degree on a short segment).
+      for (let c = 0; c < out.length; c++) if (out[c]) out[c]! *= f;
     }
-    return out;
+    return bounded(out, "derivative(t, order)");
   }
 
   /**
@@ -251,31 +256,15 @@ export class PolyCurve implements Curve {
     for (let c = 0; c < dim; c++) {
       for (let i = 0; i <= n; i++) w[i] = bern[base + i * dim + c]!;
       for (let d = 0; d < m; d++) for (let i = 0; i < n - d; i++) w[i] = w[i + 1]! - w[i]!;
-      let acc: number;
-      if (u <= 0.5) {
-        const r = u / v;
-        let binom = 1;
-        acc = w[0]!;
-        let rp = 1;
-        for (let i = 1; i <= k; i++) {
-          binom = (binom * (k - i + 1)) / i;
-          rp *= r;
-          acc += binom * rp * w[i]!;
-        }
-        acc *= v ** k;
-      } else {
-        const r = v / u;
-        let binom = 1;
-        acc = w[k]!;
-        let rp = 1;
-        for (let i = 1; i <= k; i++) {
-          binom = (binom * (k - i + 1)) / i;
-          rp *= r;
-          acc += binom * rp * w[k - i]!;
-        }
-        acc *= u ** k;
+      // Powers of r = u/(1 − u) over w_0 … w_k for u ≤ ½, of (1 − u)/u over w_k … w_0 beyond.
+      const low = u <= 0.5, r = low ? u / v : v / u;
+      let binom = 1, rp = 1, acc = w[low ? 0 : k]!;
+      for (let i = 1; i <= k; i++) {
+        binom = (binom * (k - i + 1)) / i;
+        rp *= r;
+        acc += binom * rp * w[low ? i : k - i]!;
       }
-      out[offset + c] = factor * acc;
+      out[offset + c] = factor * (acc * (low ? v : u) ** k);
     }
     return out;
   }
@@ -314,21 +303,25 @@ export class PolyCurve implements Curve {
       p.controls.forEach((_, a) => {
         let v = 0;
         row.forEach((x, i) => (v += x * (m ? m[i]![a]! : +(i === a))));
-        out[p.inputIds![a]!]! += v * (p.scale ? p.scale[a]! : 1) * scaleT;
+        out[p.inputIds![a]!]! += v && v * (p.scale ? p.scale[a]! : 1) * scaleT;
       });
-      return out;
+      return bounded(out, "weights(t, derivative)");
     }
     // Global families: the coefficient of u^r for input j on every segment, from the same
     // construction run on the unit inputs e_j (the curve is linear in its inputs).
     const table = this.weightTable();
     const N = this.controlCount;
-    for (let j = 0; j < N; j++) out[j] = scaleT * row.reduce((v, x, r) => v + x * table[(s * rows + r) * N + j]!, 0);
-    return out;
+    for (let j = 0; j < N; j++) {
+      const v = row.reduce((v, x, r) => v + x * table[(s * rows + r) * N + j]!, 0);
+      out[j] = v && v * scaleT;
+    }
+    return bounded(out, "weights(t, derivative)");
   }
 
   private weightTable(): Float64Array {
     if (this.#weightTable) return this.#weightTable;
-    const N = this.controlCount;
+    // An N × N table: refused for N beyond 1024 rather than allocated.
+    const N = integer(this.controlCount, "weights(t): the curve's number of inputs", 0, 1024);
     const units = Array.from({ length: N }, (_, j) => {
       const e = new Array<number>(N).fill(0);
       e[j] = 1;
@@ -363,9 +356,11 @@ export function toPolyCurve(curve: Curve): PolyCurve {
   for (let k = 0; k + 1 < j.length; k++) {
     if (!(j[k + 1]! > j[k]!)) continue;
     const seg = curve.segmentAt(0.5 * (j[k]! + j[k + 1]!));
-    degree = Math.max(degree, seg.basis.length - 1);
-    dimension = seg.controls[0]?.length ?? 0;
-    pieces.push({ t0: j[k]!, t1: j[k + 1]!, basis: seg.basis, controls: seg.controls });
+    const basis = points(seg?.basis, "segmentAt(t).basis", 1, "a segment's basis");
+    const controls = points(seg?.controls, "segmentAt(t).controls", basis[0]!.length, "a segment");
+    degree = Math.max(degree, basis.length - 1);
+    dimension = controls[0]!.length;
+    pieces.push({ t0: j[k]!, t1: j[k + 1]!, basis, controls });
   }
   // Pad lower-degree segments with zero rows so that every segment has degree + 1 rows.
   const padded = pieces.map((pc) => {

@@ -5,7 +5,7 @@
  */
 import type { Curve, PathSink } from "./types.js";
 import { toPolyCurve, type PolyCurve } from "./polynomial.js";
-import { finite, integer } from "./validate.js";
+import { MAX_COUNT, buffer, finite, integer } from "./validate.js";
 
 /**
  * Samples every segment at u = j/perSegment (computed as j · (1/perSegment), equal to within
@@ -15,14 +15,10 @@ import { finite, integer } from "./validate.js";
  */
 export function sample(curve: Curve, perSegment: number, out?: Float64Array): Float64Array {
   const c = toPolyCurve(curve);
-  integer(perSegment, "perSegment", 1);
   const dim = c.dimension, deg = c.degree, nseg = c.segments;
-  const need = (nseg * perSegment + 1) * dim;
-  if (out !== undefined && !(out instanceof Float64Array)) throw new TypeError("out must be a Float64Array");
-  if (out && out.length < need) {
-    throw new RangeError(`out has ${out.length} entries; ${nseg} segments × ${perSegment} + 1 points of dimension ${dim} need ${need}`);
-  }
-  const res = out ?? new Float64Array(need);
+  // At most MAX_COUNT numbers in all.
+  integer(perSegment, "perSegment", 1, Math.floor((MAX_COUNT / dim - 1) / nseg));
+  const res = buffer(out, (nseg * perSegment + 1) * dim, `${nseg} segments × ${perSegment} + 1 points of dimension ${dim}`);
   // u = j·step rather than j/perSegment: the same to within an ulp, and a multiplication is
   // several times cheaper than a division in a loop this short.
   const step = 1 / perSegment;
@@ -99,36 +95,10 @@ function sampleBernstein(c: PolyCurve, perSegment: number, res: Float64Array): F
         f *= f;
         e >>= 1;
       }
-      if (dim === 2) {
-        let x: number, y: number;
-        if (low) {
-          x = scaled[2 * n]!;
-          y = scaled[2 * n + 1]!;
-          for (let i = n - 1; i >= 0; i--) {
-            x = x * r + scaled[2 * i]!;
-            y = y * r + scaled[2 * i + 1]!;
-          }
-        } else {
-          x = scaled[0]!;
-          y = scaled[1]!;
-          for (let i = 1; i <= n; i++) {
-            x = x * r + scaled[2 * i]!;
-            y = y * r + scaled[2 * i + 1]!;
-          }
-        }
-        res[o++] = x * p;
-        res[o++] = y * p;
-        continue;
-      }
+      // Horner in r over p_n … p_0 for u ≤ ½, over p_0 … p_n beyond.
       for (let k = 0; k < dim; k++) {
-        let acc: number;
-        if (low) {
-          acc = scaled[n * dim + k]!;
-          for (let i = n - 1; i >= 0; i--) acc = acc * r + scaled[i * dim + k]!;
-        } else {
-          acc = scaled[k]!;
-          for (let i = 1; i <= n; i++) acc = acc * r + scaled[i * dim + k]!;
-        }
+        let acc = scaled[(low ? n : 0) * dim + k]!;
+        for (let i = 1; i <= n; i++) acc = acc * r + scaled[(low ? n - i : i) * dim + k]!;
         res[o++] = acc * p;
       }
     }
@@ -185,6 +155,7 @@ export interface DrawOptions {
  */
 export function drawPath(curve: Curve, sink: PathSink, options: DrawOptions = {}): void {
   const c = toPolyCurve(curve);
+  for (const k of ["moveTo", "lineTo", "bezierCurveTo"] as const) if (typeof sink?.[k] !== "function") throw new TypeError(`sink.${k} must be a function`);
   const tol = finite(options.tolerance ?? 0.25, "tolerance");
   if (!(tol > 0)) throw new RangeError(`tolerance must be positive, got ${tol}`);
   if (c.dimension < 2) throw new RangeError("drawing needs points with at least two coordinates");
@@ -252,10 +223,11 @@ export interface SvgOptions extends DrawOptions {
 
 /** The curve as the `d` attribute of an SVG path: "M x y C … L …". */
 export function svgPath(curve: Curve, options: SvgOptions = {}): string {
-  const digits = integer(options.precision ?? 3, "precision", 0);
+  const digits = integer(options.precision ?? 3, "precision", 0, 100);
   const f = (x: number) => {
     const s = x.toFixed(digits);
-    const t = s.includes(".") ? s.replace(/0+$/, "").replace(/\.$/, "") : s;
+    // Trailing zeros of the fraction only: from 1e21 up, toFixed writes an exponent ("1.5e+30").
+    const t = /\.\d+$/.test(s) ? s.replace(/\.?0+$/, "") : s;
     return t === "-0" ? "0" : t;
   };
   const parts: string[] = [];

@@ -17,12 +17,34 @@ export function finite(x: unknown, what: string): number {
   return x;
 }
 
-/** Checks that `n` is an integer at least `min`. */
-export function integer(n: unknown, what: string, min: number): number {
+/**
+ * The most numbers a call allocates for its result, 2²⁴ (128 MB of doubles), and so the
+ * largest count any argument may ask for: a larger one is refused rather than allocated.
+ */
+export const MAX_COUNT = 2 ** 24;
+
+/** The highest polynomial degree (above about 155 the Bernstein basis matrix overflows). */
+export const MAX_DEGREE = 150;
+
+/** Checks that `n` is an integer in [min, max]. */
+export function integer(n: unknown, what: string, min: number, max = MAX_COUNT): number {
   const v = finite(n, what);
   if (!Number.isInteger(v)) throw new TypeError(`${what} must be an integer, got ${v}`);
   if (v < min) throw new RangeError(`${what} must be at least ${min}, got ${v}`);
+  if (v > max) throw new RangeError(`${what} must be at most ${max}, got ${v}`);
   return v;
+}
+
+/** Whether every number in x (a number, or arrays and typed arrays of them) is finite. */
+const ok = (x: any): boolean => (x.every ? x.every(ok) : Number.isFinite(x));
+
+/**
+ * Checks a computed result (a number or nested arrays of them) for overflow: a RangeError
+ * that names the call and its arguments (`what`, e.g. "multiply(a, b)") otherwise.
+ */
+export function bounded<T>(x: T, what: string): T {
+  if (!ok(x)) throw new RangeError(`${what}: the result is not finite (the numbers are too large)`);
+  return x;
 }
 
 /**
@@ -87,6 +109,17 @@ export function increasing(value: unknown, what: string, count: number): number[
   return out;
 }
 
+/**
+ * The output array of a sampler: `out` when given (a Float64Array of at least `need`
+ * entries; `detail` says what they are for), else a new one.
+ */
+export function buffer(out: unknown, need: number, detail: string): Float64Array {
+  if (out === undefined) return new Float64Array(need);
+  if (!(out instanceof Float64Array)) throw new TypeError("out must be a Float64Array");
+  if (out.length < need) throw new RangeError(`out has ${out.length} entries; ${detail} need ${need}`);
+  return out;
+}
+
 /** A per-vertex setting: one number for all, or an array with one entry per vertex. */
 export function perVertex(value: unknown, what: string, count: number, fallback: number): number[] {
   if (value === undefined) return new Array<number>(count).fill(fallback);
@@ -115,10 +148,6 @@ export function describe(x: unknown): string {
 
 /** Euclidean distance between two points of the same dimension. */
 export function distance(a: Point, b: Point): number {
-  let s = 0;
-  for (let c = 0; c < a.length; c++) {
-    const d = a[c]! - b[c]!;
-    s += d * d;
-  }
-  return Math.sqrt(s);
+  // hypot: no overflow for points 1e200 apart, no underflow for points 1e-200 apart.
+  return Math.hypot(...a.map((x, c) => x - b[c]!));
 }

@@ -6,15 +6,18 @@
 import type { Constraint, Point } from "../types.js";
 import { familyBasis, taylorConstraints } from "../constraints.js";
 import { PolyCurve, type PieceSpec } from "../polynomial.js";
-import { finite, integer, points as checkPoints } from "../validate.js";
+import { MAX_DEGREE, bounded, finite, integer, points as checkPoints } from "../validate.js";
 
 /** C(n, k). Exact for every n used here (n ≤ 60). */
 export function binomial(n: number, k: number): number {
+  integer(n, "n", 0, Infinity);
+  integer(k, "k", -Infinity, Infinity);
   if (k < 0 || k > n) return 0;
   const m = Math.min(k, n - k);
   let r = 1;
-  for (let j = 1; j <= m; j++) r = (r * (n - m + j)) / j;
-  return Math.round(r);
+  // r at least doubles per step, so an overflowing C(n, k) stops within ~1030 steps.
+  for (let j = 1; j <= m && r < Infinity; j++) r = (r * (n - m + j)) / j;
+  return bounded(Math.round(r), "binomial(n, k)");
 }
 
 /**
@@ -27,7 +30,7 @@ export function binomial(n: number, k: number): number {
  * f(1), f′(1)) gives the same matrix for the cubic and is checked against it in the tests.
  */
 export function bezierConstraints(degree: number): { constraints: Constraint[]; mix: number[][] } {
-  integer(degree, "degree", 1);
+  integer(degree, "degree", 1, MAX_DEGREE);
   const n = degree;
   const constraints = taylorConstraints(n);
   const mix: number[][] = [];
@@ -57,7 +60,7 @@ export function bezierBasis(degree: number): number[][] {
     b = familyBasis(constraints, mix).map((row) =>
       row.map((x) => {
         const r = Math.round(x);
-        if (Math.abs(r - x) > 1e-9 * Math.max(1, Math.abs(x))) throw new Error(`Bézier basis of degree ${degree}: entry ${x} is not an integer`);
+        if (Math.abs(r - x) > 1e-9 * Math.max(1, Math.abs(x))) throw new RangeError(`Bézier basis of degree ${degree}: entry ${x} is not an integer`);
         return r;
       }),
     );
@@ -68,7 +71,8 @@ export function bezierBasis(degree: number): number[][] {
 
 /** Bernstein polynomial b_{i,n}(u) = C(n, i) uⁱ (1 − u)ⁿ⁻ⁱ (§6.1). */
 export function bernstein(n: number, i: number, u: number): number {
-  return binomial(n, i) * u ** i * (1 - u) ** (n - i);
+  integer(i, "i", -Infinity, Infinity);
+  return bounded(binomial(n, i) * finite(u, "u") ** i * (1 - u) ** (n - i), "bernstein(n, i, u)");
 }
 
 function bezierPieces(pts: number[][], degree: number, segments: number): PieceSpec[] {
@@ -100,7 +104,7 @@ export function bezier(points: readonly Point[]): PolyCurve {
  * `degree·m + 1` points for m segments.
  */
 export function bezierSpline(points: readonly Point[], degree = 3): PolyCurve {
-  integer(degree, "degree", 1);
+  integer(degree, "degree", 1, MAX_DEGREE);
   const pts = checkPoints(points, "points", degree + 1, `a piecewise Bézier curve of degree ${degree}`);
   if ((pts.length - 1) % degree !== 0) {
     throw new RangeError(
@@ -133,7 +137,7 @@ export function deCasteljau(points: readonly Point[], u: number): number[][][] {
     levels.push(next);
     cur = next;
   }
-  return levels;
+  return bounded(levels, "deCasteljau(points, u)");
 }
 
 /**
@@ -154,7 +158,7 @@ export function splitBezier(points: readonly Point[], u = 0.5): { left: number[]
  */
 export function elevateBezier(points: readonly Point[], times = 1): number[][] {
   let pts = checkPoints(points, "points", 1, "degree elevation");
-  integer(times, "times", 0);
+  integer(times, "times", 0, MAX_DEGREE);
   for (let k = 0; k < times; k++) {
     const n = pts.length - 1;
     const q: number[][] = [pts[0]!.slice()];
@@ -165,5 +169,5 @@ export function elevateBezier(points: readonly Point[], times = 1): number[][] {
     q.push(pts[n]!.slice());
     pts = q;
   }
-  return pts;
+  return bounded(pts, "elevateBezier(points)");
 }

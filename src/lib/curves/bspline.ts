@@ -12,11 +12,17 @@ import { familyBasis, taylorConstraints } from "../constraints.js";
 import { BERNSTEIN_ABOVE, PolyCurve, type PieceSpec } from "../polynomial.js";
 import { describe, finite, integer, points as checkPoints } from "../validate.js";
 
-/** Checks a knot vector: finite, non-decreasing, of the given length. */
-export function checkKnots(knots: unknown, length: number, what = "knots"): number[] {
+/**
+ * The highest B-spline order: a span of order d above 5 costs ~d⁴ operations (its Bézier
+ * points by blossoming), a second at order 32.
+ */
+const MAX_ORDER = 32;
+
+/** Checks a knot vector: finite, non-decreasing, of the given length (when given). */
+export function checkKnots(knots: unknown, length?: number, what = "knots"): number[] {
   if (!Array.isArray(knots)) throw new TypeError(`${what} must be an array of numbers, got ${describe(knots)}`);
   const k = knots.map((x, i) => finite(x, `${what}[${i}]`));
-  if (k.length !== length) {
+  if (length !== undefined && k.length !== length) {
     throw new RangeError(`${what} must have ${length} entries (points + order), got ${k.length}`);
   }
   for (let i = 1; i < k.length; i++) {
@@ -115,7 +121,8 @@ export function basisDerivatives(knots: readonly number[], j: number, p: number,
  * B = C⁻¹ · mix with C = diag(k!).
  */
 export function spanBasis(knots: readonly number[], order: number, j: number): number[][] {
-  const p = order - 1;
+  const p = integer(order, "order", 1, MAX_ORDER) - 1;
+  integer(j, "j", p, checkKnots(knots).length - p - 2);
   const h = knots[j + 1]! - knots[j]!;
   const ders = basisDerivatives(knots, j, p, knots[j]!, p);
   const mix = ders.map((row, k) => row.map((x) => x * h ** k));
@@ -137,7 +144,7 @@ export interface BSplineOptions {
 /** A B-spline curve f(t) = Σ_k p_k B_{k,d}(t) on [u_{d−1}, u_n]. */
 export function bspline(points: readonly Point[], options: BSplineOptions): PolyCurve {
   if (typeof options !== "object" || options === null) throw new TypeError("bspline needs options { order, knots }");
-  const d = integer(options.order, "order", 1);
+  const d = integer(options.order, "order", 1, MAX_ORDER);
   const pts = checkPoints(points, "points", d, `a B-spline of order ${d}`);
   const n = pts.length;
   const knots = checkKnots(options.knots, n + d);
@@ -231,7 +238,7 @@ function blossom(ctrl: readonly (readonly number[])[], knots: readonly number[],
  */
 export function closedBspline(points: readonly Point[], options: { readonly order: number }): PolyCurve {
   if (typeof options !== "object" || options === null) throw new TypeError("closedBspline needs options { order }");
-  const d = integer(options.order, "order", 1);
+  const d = integer(options.order, "order", 1, MAX_ORDER);
   const pts = checkPoints(points, "points", Math.max(d, 2), `a closed B-spline of order ${d}`);
   const n = pts.length;
   const wrapped = [...pts, ...pts.slice(0, d - 1)];
@@ -246,9 +253,8 @@ export function closedBspline(points: readonly Point[], options: { readonly orde
  */
 export function bsplineBasis(knots: readonly number[], order: number, i: number, t: number): number {
   const d = integer(order, "order", 1);
-  if (!Array.isArray(knots)) throw new TypeError(`knots must be an array of numbers, got ${describe(knots)}`);
-  const m = knots.length;
-  const k = checkKnots(knots, m);
+  const k = checkKnots(knots);
+  const m = k.length;
   if (m < d + 1) throw new RangeError(`an order-${d} basis function needs at least ${d + 1} knots, got ${m}`);
   integer(i, "i", 0);
   if (i > m - d - 1) throw new RangeError(`i must be at most ${m - d - 1} (knots.length − order − 1), got ${i}`);
