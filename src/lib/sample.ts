@@ -95,10 +95,36 @@ function sampleBernstein(c: PolyCurve, perSegment: number, res: Float64Array): F
         f *= f;
         e >>= 1;
       }
-      // Horner in r over p_n … p_0 for u ≤ ½, over p_0 … p_n beyond.
+      if (dim === 2) {
+        let x: number, y: number;
+        if (low) {
+          x = scaled[2 * n]!;
+          y = scaled[2 * n + 1]!;
+          for (let i = n - 1; i >= 0; i--) {
+            x = x * r + scaled[2 * i]!;
+            y = y * r + scaled[2 * i + 1]!;
+          }
+        } else {
+          x = scaled[0]!;
+          y = scaled[1]!;
+          for (let i = 1; i <= n; i++) {
+            x = x * r + scaled[2 * i]!;
+            y = y * r + scaled[2 * i + 1]!;
+          }
+        }
+        res[o++] = x * p;
+        res[o++] = y * p;
+        continue;
+      }
       for (let k = 0; k < dim; k++) {
-        let acc = scaled[(low ? n : 0) * dim + k]!;
-        for (let i = 1; i <= n; i++) acc = acc * r + scaled[(low ? n - i : i) * dim + k]!;
+        let acc: number;
+        if (low) {
+          acc = scaled[n * dim + k]!;
+          for (let i = n - 1; i >= 0; i--) acc = acc * r + scaled[i * dim + k]!;
+        } else {
+          acc = scaled[k]!;
+          for (let i = 1; i <= n; i++) acc = acc * r + scaled[i * dim + k]!;
+        }
         res[o++] = acc * p;
       }
     }

@@ -242,6 +242,20 @@ describe("hostile input: the cases that must not hang or allocate gigabytes", ()
     ["sampleByLength with 1e300 coordinates", () => lib.sampleByLength(big, 7), "value"],
     ["parameterAtLength with 1e300 coordinates", () => lib.parameterAtLength(big, 1e300), "value"],
   ]);
+  const short = lib.hermite([[0, 0], [1, 1]], [[1, 0], [0, 1]], { params: [0, 0.5] });
+  examples(["svgPath", "curvature", "catmullRom", "PolyCurve"], "regressions found by the properties", [
+    ["svgPath keeps the exponent of 1.5e30", () => void expect(lib.svgPath(lib.polyline([[0, 0], [1.5e30, 2]]))).toBe("M0 0L1.5e+30 2"), "value"],
+    ["derivative of order 2000 on a segment shorter than 1", () => void expect(short.derivative(0.25, 2000)).toEqual([0, 0]), "value"],
+    ["weights of order 2000 on a segment shorter than 1", () => void expect(Array.from(short.weights(0.25, 2000))).toEqual([0, 0, 0, 0]), "value"],
+    ["second derivative on a 1e-300 domain", () => lib.hermite([[0, 0], [1, 1]], [[1, 0], [0, 1]], { params: [0, 1e-300] }).derivative(1e-301, 2), /derivative\(t, order\).*too large/],
+    ["curvature with 1e300 coordinates", () => void expect(lib.curvature(big, 0.3) * 1e300).toBeCloseTo(lib.curvature(unit, 0.3), 9), "value"],
+    ["a centripetal Catmull-Rom through points 1e200 apart", () => lib.catmullRom([[0, 0], [1e200, 0], [2e200, 1e200]], { alpha: 0.5 }), "value"],
+    ["a B-spline whose Horner sums overflow", () => lib.bspline([[-1e300, 1e300], [-1e300, -1e300], [1e300, -1e300], [1e300, Number.MAX_VALUE], [Number.MAX_VALUE, -1e300]], { order: 4, knots: [0, 0, 1, 1, 2, 2, 2, 2, 2] }), /coefficients are not finite/],
+    ["constraintMatrix with u = 1e300", () => lib.constraintMatrix([{ u: 0 }, { u: 1e300 }, { u: 2e300 }]), /constraintMatrix\(constraints\).*too large/],
+    ["constraintLabel(undefined)", () => lib.constraintLabel(any(undefined)), /constraint must be an object/],
+    ["reverseRows with NaN", () => lib.reverseRows([[NaN]]), /basis\[0\]\[0\] must be a finite number/],
+    ["a foreign curve whose segmentAt returns {}", () => lib.sample(any({ joints: [0, 1], segmentAt: () => ({}) }), 4), /segmentAt\(t\).basis must be an array/],
+  ]);
   it("arcLength is scale-invariant down to 1e-300 and up to 1e300", () => {
     tally.cases += 3;
     const l = lib.arcLength(unit);
