@@ -79,7 +79,7 @@ function segmentOfLength(cum: ArrayLike<number>, s: number): number {
 }
 
 /**
- * `count` ≥ 2 points at equal arc-length spacing from the start of the curve to its end,
+ * `count` ≥ 2 points (at most 2¹⁸) at equal arc-length spacing from the start of the curve to its end,
  * interleaved ([x0, y0, x1, y1, …] for 2-D, every coordinate for higher dimensions), into
  * `out` when given (a RangeError if it is too short). Position error ≤ 1e-9 of the length.
  */

@@ -4,7 +4,7 @@
  * its segments with these three functions.
  */
 import type { Constraint, Matrix } from "./types.js";
-import { firstDependentRow, multiply, solve } from "./matrix.js";
+import { firstDependentRow, product, solve } from "./matrix.js";
 import { MAX_DEGREE, bounded, describe, finite, integer, points } from "./validate.js";
 
 /** Thrown when a set of constraints does not fix the polynomial (C is singular). */
@@ -187,7 +187,7 @@ export function reverseRows(basis: Matrix): number[][] {
 
 /** `basisMatrix(constraints)` multiplied into an existing mix: B · M (used by the families). */
 export function composeBasis(basis: Matrix, mix: Matrix): number[][] {
-  return multiply(basis, mix).map((row) => row.map(cleanZero));
+  return product(basis, mix).map((row) => row.map(cleanZero));
 }
 
 /** The constraint sets of the tutorial's cubic forms, in its order of controls. */

@@ -33,7 +33,7 @@ export function cubicBasis(form: CubicForm, tension = 0): number[][] {
     case "cardinal": {
       const s = (1 - finite(tension, "tension")) / 2;
       // f(0) = p1, f′(0) = s(p2 − p0), f(1) = p2, f′(1) = s(p3 − p1).
-      return composeBasis(sharedHermiteBasis(), [[0, 1, 0, 0], [-s, 0, s, 0], [0, 0, 1, 0], [0, -s, 0, s]]);
+      return bounded(composeBasis(sharedHermiteBasis(), [[0, 1, 0, 0], [-s, 0, s, 0], [0, 0, 1, 0], [0, -s, 0, s]]), "cubicBasis(form, tension)");
     }
   }
 }

@@ -20,7 +20,7 @@ export function uniformKnots(count: number, order: number, start = 0, step = 1):
   finite(start, "start");
   finite(step, "step");
   if (!(step > 0)) throw new RangeError(`step must be positive, got ${step}`);
-  return bounded(Array.from({ length: count + order }, (_, i) => start + i * step), "uniformKnots(count, order, start, step)");
+  return bounded(Array.from({ length: count + order }, (_, i) => start + i * step), "uniformKnots(start, step)");
 }
 
 /**
@@ -39,7 +39,7 @@ export function clampedKnots(count: number, order: number, start = 0, end = coun
   for (let i = 0; i < order; i++) knots.push(start);
   for (let i = 1; i < spans; i++) knots.push(start + ((end - start) * i) / spans);
   for (let i = 0; i < order; i++) knots.push(end);
-  return bounded(knots, "clampedKnots(count, order, start, end)");
+  return bounded(knots, "clampedKnots(start, end)");
 }
 
 /** Multiplicity of each distinct knot value, in order: [[value, count], …]. */

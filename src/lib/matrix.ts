@@ -21,8 +21,11 @@ export function identity(n: number): number[][] {
 
 /** A · B. */
 export function multiply(a: Matrix, b: Matrix): number[][] {
-  rowsOf(a, "a");
-  rowsOf(b, "b");
+  return bounded(product(rowsOf(a, "a"), rowsOf(b, "b")), "multiply(a, b)");
+}
+
+/** A · B for matrices known to be well formed (the families' own), unchecked. @internal */
+export function product(a: Matrix, b: Matrix): number[][] {
   const n = a.length;
   const k = b.length;
   const m = k === 0 ? 0 : b[0]!.length;
@@ -39,7 +42,7 @@ export function multiply(a: Matrix, b: Matrix): number[][] {
     }
     out.push(row);
   }
-  return bounded(out, "multiply(a, b)");
+  return out;
 }
 
 export function transpose(a: Matrix): number[][] {

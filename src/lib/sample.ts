@@ -9,7 +9,7 @@ import { MAX_COUNT, buffer, finite, integer } from "./validate.js";
 
 /**
  * Samples every segment at u = j/perSegment (computed as j · (1/perSegment), equal to within
- * an ulp), j = 0 … perSegment − 1, then the curve's end point: (segments · perSegment + 1) points, interleaved [x0, y0, x1, y1, …]. Writes into
+ * an ulp), j = 0 … perSegment − 1, then the curve's end point: (segments · perSegment + 1) points, interleaved [x0, y0, x1, y1, …], at most 2²⁴ numbers in all. Writes into
  * `out` when given (a RangeError if it is too short) and returns it; nothing is allocated
  * per sample.
  */

@@ -135,7 +135,7 @@ export function spanBasis(knots: readonly number[], order: number, j: number): n
 }
 
 export interface BSplineOptions {
-  /** d = degree + 1, at least 1 and at most the number of points. */
+  /** d = degree + 1, at least 1 and at most the number of points (and 32). */
   readonly order: number;
   /** points.length + order non-decreasing values. */
   readonly knots: readonly number[];
