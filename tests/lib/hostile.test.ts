@@ -290,11 +290,12 @@ describe("hostile input: the cases that must not hang or allocate gigabytes", ()
     ["closedBspline of order 1e6", () => lib.closedBspline(million, { order: 1e6 }), /order/],
   ]);
   const hundredThousand = pts(1e5);
-  examples(["polyline", "bspline", "naturalSpline", "sample", "arcLength", "sampleByLength"], "a million points", [
+  examples(["polyline", "bspline", "closedBspline", "naturalSpline", "sample", "arcLength", "sampleByLength"], "a million points", [
     ["polyline of 1e6 points, sampled", () => lib.sample(lib.polyline(million), 1).length, "value"],
     ["B-spline of order 1e6 on 1e6 points", () => lib.bspline(million, { order: 1e6, knots: [] }), /order must be at most 32/],
     ["cubic B-spline of 1e5 points", () => lib.bspline(hundredThousand, { order: 4, knots: lib.uniformKnots(1e5, 4) }).domain, "value"],
     ["natural spline of 1e5 points", () => lib.naturalSpline(hundredThousand).domain, "value"],
+    ["closed B-spline of order 32 on 2000 points (Bernstein form)", () => lib.closedBspline(pts(2000), { order: 32 }).domain, "value"],
     ["arc length of a 1e5-point polyline", () => lib.arcLength(lib.polyline(hundredThousand)), "value"],
     ["1e5 points by length on a cubic", () => lib.sampleByLength(lib.bezier([[0, 0], [1, 2], [3, 1], [4, 4]]), 1e5).length, "value"],
   ], 60_000);

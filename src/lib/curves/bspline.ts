@@ -167,6 +167,8 @@ function spanPieces(pts: readonly (readonly number[])[], d: number, knots: reado
   // Most spans have exactly the spacings of the span before (uniform knots), so those are
   // compared as numbers first; only the others pay for a text key.
   const cache = new Map<string, number[][]>();
+  // The Bézier mix depends on the same relative spacings, so it is kept per basis matrix.
+  const mixes = new Map<number[][], number[][]>();
   const w = Math.max(0, 2 * d - 2);
   let prev = new Float64Array(w), cur = new Float64Array(w);
   let prevBasis: number[][] | null = null;
@@ -201,7 +203,8 @@ function spanPieces(pts: readonly (readonly number[])[], d: number, knots: reado
       const p = d - 1;
       // The blossom is linear in the controls: run on unit vectors it gives the weights.
       const units = controls.map((_, a) => controls.map((__, b) => (a === b ? 1 : 0)));
-      const mix = Array.from({ length: d }, (_, i) => blossom(units, knots, d, j, [...new Array<number>(p - i).fill(knots[j]!), ...new Array<number>(i).fill(knots[j + 1]!)]));
+      let mix = mixes.get(basis);
+      if (!mix) mixes.set(basis, (mix = Array.from({ length: d }, (_, i) => blossom(units, knots, d, j, [...new Array<number>(p - i).fill(knots[j]!), ...new Array<number>(i).fill(knots[j + 1]!)]))));
       const bez = mix.map((row) => controls[0]!.map((_, c) => row.reduce((acc, w, a) => acc + w * controls[a]![c]!, 0)));
       pieces.push({ ...piece, bezier: bez, bezierMix: mix });
     } else {
