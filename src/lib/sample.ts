@@ -5,24 +5,20 @@
  */
 import type { Curve, PathSink } from "./types.js";
 import { toPolyCurve, type PolyCurve } from "./polynomial.js";
-import { finite, integer } from "./validate.js";
+import { MAX_COUNT, buffer, finite, integer } from "./validate.js";
 
 /**
  * Samples every segment at u = j/perSegment (computed as j · (1/perSegment), equal to within
- * an ulp), j = 0 … perSegment − 1, then the curve's end point: (segments · perSegment + 1) points, interleaved [x0, y0, x1, y1, …]. Writes into
+ * an ulp), j = 0 … perSegment − 1, then the curve's end point: (segments · perSegment + 1) points, interleaved [x0, y0, x1, y1, …], at most 2²⁴ numbers in all. Writes into
  * `out` when given (a RangeError if it is too short) and returns it; nothing is allocated
  * per sample.
  */
 export function sample(curve: Curve, perSegment: number, out?: Float64Array): Float64Array {
   const c = toPolyCurve(curve);
-  integer(perSegment, "perSegment", 1);
   const dim = c.dimension, deg = c.degree, nseg = c.segments;
-  const need = (nseg * perSegment + 1) * dim;
-  if (out !== undefined && !(out instanceof Float64Array)) throw new TypeError("out must be a Float64Array");
-  if (out && out.length < need) {
-    throw new RangeError(`out has ${out.length} entries; ${nseg} segments × ${perSegment} + 1 points of dimension ${dim} need ${need}`);
-  }
-  const res = out ?? new Float64Array(need);
+  // At most MAX_COUNT numbers in all.
+  integer(perSegment, "perSegment", 1, Math.floor((MAX_COUNT / dim - 1) / nseg));
+  const res = buffer(out, (nseg * perSegment + 1) * dim, `${nseg} segments × ${perSegment} + 1 points of dimension ${dim}`);
   // u = j·step rather than j/perSegment: the same to within an ulp, and a multiplication is
   // several times cheaper than a division in a loop this short.
   const step = 1 / perSegment;
@@ -185,6 +181,7 @@ export interface DrawOptions {
  */
 export function drawPath(curve: Curve, sink: PathSink, options: DrawOptions = {}): void {
   const c = toPolyCurve(curve);
+  for (const k of ["moveTo", "lineTo", "bezierCurveTo"] as const) if (typeof sink?.[k] !== "function") throw new TypeError(`sink.${k} must be a function`);
   const tol = finite(options.tolerance ?? 0.25, "tolerance");
   if (!(tol > 0)) throw new RangeError(`tolerance must be positive, got ${tol}`);
   if (c.dimension < 2) throw new RangeError("drawing needs points with at least two coordinates");
@@ -252,10 +249,11 @@ export interface SvgOptions extends DrawOptions {
 
 /** The curve as the `d` attribute of an SVG path: "M x y C … L …". */
 export function svgPath(curve: Curve, options: SvgOptions = {}): string {
-  const digits = integer(options.precision ?? 3, "precision", 0);
+  const digits = integer(options.precision ?? 3, "precision", 0, 100);
   const f = (x: number) => {
     const s = x.toFixed(digits);
-    const t = s.includes(".") ? s.replace(/0+$/, "").replace(/\.$/, "") : s;
+    // Trailing zeros of the fraction only: from 1e21 up, toFixed writes an exponent ("1.5e+30").
+    const t = /\.\d+$/.test(s) ? s.replace(/\.?0+$/, "") : s;
     return t === "-0" ? "0" : t;
   };
   const parts: string[] = [];
