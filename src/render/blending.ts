@@ -197,6 +197,69 @@ export interface InputStyle {
   readonly color: string;
   /** Dashed for vector inputs (Hermite tangents), grey for phantom points. */
   readonly dash: readonly number[] | null;
+  /**
+   * The function's name (p₃, m₁, …), written by its peak so that the functions are told
+   * apart without their colours; the readout under the plot uses the same names.
+   */
+  readonly label?: string;
+}
+
+/** Where a function's name was written: its top-centre, in CSS pixels of the plot. */
+export interface PlacedLabel {
+  readonly input: number;
+  readonly label: string;
+  readonly x: number;
+  readonly y: number;
+  /** The parameter and value of the function's point the label sits on. */
+  readonly t: number;
+  readonly value: number;
+}
+
+const LABEL_H = 13;
+
+/**
+ * Names each function by its highest point: the label sits just above the curve there (under
+ * it at the plot's top edge), or,
+ * if another label already holds that place, above a lower point of the same function (its
+ * upper half, nearest the peak first), so that labels do not cover each other.
+ */
+export function placeLabels(l: PlotLayout, d: BlendingData, styleOf: (input: number) => InputStyle, width: (text: string) => number): PlacedLabel[] {
+  const xa = l.left, xb = l.width - l.right, yt = l.top, yb = l.height - l.bottom;
+  const boxes: [number, number, number, number][] = [];
+  const out: PlacedLabel[] = [];
+  const inputs = [...d.runs.keys()].sort((a, b) => a - b);
+  for (const input of inputs) {
+    const label = styleOf(input).label;
+    if (!label) continue;
+    const pts: [number, number][] = [];
+    for (const r of d.runs.get(input)!) for (let i = 0; i < r.length; i += 2) pts.push([r[i]!, r[i + 1]!]);
+    if (pts.length === 0) continue;
+    let peak = pts[0]!;
+    for (const p of pts) if (p[1] > peak[1]) peak = p;
+    const floor = peak[1] > 0 ? 0.5 * peak[1] : peak[1] - 0.5;
+    const candidates = pts.filter((p) => p[1] >= floor).sort((a, b) => Math.abs(a[0] - peak[0]) - Math.abs(b[0] - peak[0]));
+    const w = width(label) + 4;
+    const box = (p: [number, number]) => {
+      const x = Math.min(Math.max(plotX(l, d, p[0]), xa + w / 2), xb - w / 2);
+      const py = plotY(l, d, Math.min(Math.max(p[1], d.yMin), d.yMax));
+      // Above the point, or under it where the plot's top leaves no room.
+      const y = py - 3 - LABEL_H >= yt ? py - 3 : Math.min(py + 3 + LABEL_H, yb);
+      return [x - w / 2, y - LABEL_H, x + w / 2, y] as [number, number, number, number];
+    };
+    const free = (b: [number, number, number, number]) => boxes.every((o) => b[2] <= o[0] || b[0] >= o[2] || b[3] <= o[1] || b[1] >= o[3]);
+    let at = peak, chosen = box(peak);
+    for (const p of candidates) {
+      const b = box(p);
+      if (free(b)) {
+        at = p;
+        chosen = b;
+        break;
+      }
+    }
+    boxes.push(chosen);
+    out.push({ input, label, x: (chosen[0] + chosen[2]) / 2, y: chosen[3], t: at[0], value: at[1] });
+  }
+  return out;
 }
 
 function tracePath(ctx: CanvasRenderingContext2D, l: PlotLayout, d: BlendingData, runs: readonly Float64Array[]): void {
@@ -215,8 +278,11 @@ function tracePath(ctx: CanvasRenderingContext2D, l: PlotLayout, d: BlendingData
 
 const fmt = (x: number) => String(Number(x.toPrecision(2))).replace("-", "−");
 
-/** The static part: axes, domain, knots, every function (batched by style), and the sum. */
-export function drawBlendingBase(ctx: CanvasRenderingContext2D, l: PlotLayout, d: BlendingData, styleOf: (input: number) => InputStyle, pal: Palette): void {
+/**
+ * The static part: axes, domain, knots, every function (batched by style), the sum, and each
+ * function's name by its peak; returns where the names were written.
+ */
+export function drawBlendingBase(ctx: CanvasRenderingContext2D, l: PlotLayout, d: BlendingData, styleOf: (input: number) => InputStyle, pal: Palette): PlacedLabel[] {
   ctx.setTransform(l.dpr, 0, 0, l.dpr, 0, 0);
   ctx.clearRect(0, 0, l.width, l.height);
   ctx.fillStyle = pal.background;
@@ -304,6 +370,21 @@ export function drawBlendingBase(ctx: CanvasRenderingContext2D, l: PlotLayout, d
   ctx.stroke();
   ctx.setLineDash([]);
   ctx.restore();
+
+  // The names, in the text colour over a halo of the background, so that they read on any line.
+  ctx.font = `600 11px ${pal.font}`;
+  ctx.textAlign = "center";
+  ctx.textBaseline = "bottom";
+  ctx.lineJoin = "round";
+  const placed = placeLabels(l, d, styleOf, (t) => ctx.measureText(t).width);
+  ctx.lineWidth = 3;
+  ctx.strokeStyle = pal.background;
+  ctx.fillStyle = pal.text;
+  for (const p of placed) {
+    ctx.strokeText(p.label, p.x, p.y);
+    ctx.fillText(p.label, p.x, p.y);
+  }
+  return placed;
 }
 
 export interface OverlayState {

@@ -15,6 +15,14 @@ export interface Stroke {
   readonly alpha?: number;
 }
 
+/**
+ * How a curve of the scene is stroked: the selected one twice as wide as the others, so that
+ * it is told from them without its colour; a curve whose last edit did not build is dashed.
+ */
+export function curveStroke(color: string, selected: boolean, built: boolean): Stroke {
+  return { color, width: selected ? 3.5 : 1.75, ...(built ? {} : { dash: [8, 6] }) };
+}
+
 /** Strokes the current path; dashes and transparency are set only for the strokes that have them, and undone after. */
 function stroke(ctx: CanvasRenderingContext2D, vp: Viewport, s: Stroke): void {
   screenTransform(ctx, vp);

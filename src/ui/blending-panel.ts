@@ -134,7 +134,11 @@ export class BlendingPanel {
       const inSum = (i: number) => { const k = inputInfo(c, i).kind; return k === "point" || k === "phantom"; };
       this.#data = blendingData(good.curve, this.#layout.width - this.#layout.left - this.#layout.right, this.#extent(c, good), inSum);
       const ctx = this.#base.getContext("2d")!;
-      drawBlendingBase(ctx, this.#layout, this.#data, (i) => inputStyle(c, i, pal), pal);
+      const placed = drawBlendingBase(ctx, this.#layout, this.#data, (i) => inputStyle(c, i, pal), pal);
+      // The names written in the plot, the same as the readout's: for assistive technology and tests.
+      const names = placed.map((p) => p.label);
+      this.#wrap.dataset.labels = names.join(" ");
+      this.#wrap.setAttribute("aria-label", names.length ? `Blending functions ${names.join(", ")}` : "Blending functions");
       this.#overKey = [];
       const d = this.#data;
       const outside = d.domain[0] > d.x0 || d.domain[1] < d.x1;

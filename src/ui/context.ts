@@ -3,6 +3,7 @@ import type { PolyCurve } from "../lib/polynomial.js";
 import type { Palette } from "../render/palette.js";
 import type { Viewport } from "../render/viewport.js";
 import type { HandleKind } from "./handles.js";
+import type { SayOptions } from "./live.js";
 import type { Store } from "./store.js";
 
 /** State of the interface that is not part of the scene (never saved, never undone). */
@@ -55,6 +56,6 @@ export interface LabContext {
   focusHandle(name: string): void;
   /** Loads a preset scene (an undoable whole-scene edit) and fits the view if needed. */
   loadPreset(id: string): void;
-  /** Announces a short message to assistive technology and shows it briefly. */
-  announce(text: string): void;
+  /** Says a short message in the lab's polite status region (see live.ts for the options). */
+  announce(text: string, options?: SayOptions): void;
 }

@@ -72,7 +72,11 @@ export class CurvePanel {
     let fresh = false;
     if (sig !== this.#sig) {
       this.#sig = sig;
+      // A rebuilt panel keeps the keyboard where it was: the control of the same name.
+      const active = (this.el.getRootNode() as Document | ShadowRoot).activeElement;
+      const was = active && this.#body.contains(active) ? controlName(active) : null;
       this.#build(scene, ci, c);
+      if (was) [...this.#body.querySelectorAll<HTMLElement>("input, select, button")].find((x) => controlName(x) === was)?.focus({ preventScroll: true });
       fresh = true;
     }
     // A drag moves points, which no control shows: the controls are synced when a setting changed.
@@ -102,6 +106,7 @@ export class CurvePanel {
     const rows: (HTMLElement | null)[] = [];
     const type = choice<Family>("Curve type", FAMILIES.map((f) => [f, FAMILY_LABELS[f]] as const), c.family, (f) => {
       store.commit(setFamily(store.scene, ci, f));
+      app.announce(`Curve type: ${FAMILY_LABELS[f]}`, { key: "type" });
     });
     type.select.disabled = app.readonly;
     this.#sync.push((cc) => type.set(cc.family));
@@ -225,6 +230,12 @@ export class CurvePanel {
     rows.push(this.#error);
     this.#body.replaceChildren(...rows.filter((r): r is HTMLElement => r !== null));
   }
+}
+
+/** What a control is called: its label's text, or a button's own. */
+function controlName(el: Element): string {
+  const labels = (el as HTMLInputElement).labels;
+  return `${el.localName}:${(labels?.[0] ?? el).textContent ?? ""}`;
 }
 
 /** Whether two states of a curve differ at most in where their points are. */

@@ -17,7 +17,7 @@ import { FAMILY_LABELS } from "../state/scene.js";
 import { drawComb } from "../render/comb.js";
 import { casteljauLevels, deBoorLevels, drawLevels } from "../render/construction.js";
 import { jointLabels, drawJointLabels } from "../render/continuity.js";
-import { drawArrow, drawCurve, drawCurvePieces, drawPoints, drawPolyline, drawRing, drawSegments } from "../render/curves.js";
+import { curveStroke, drawArrow, drawCurve, drawCurvePieces, drawPoints, drawPolyline, drawRing, drawSegments } from "../render/curves.js";
 import { drawGrid } from "../render/grid.js";
 import { changedSegments } from "../render/locality.js";
 import { controlColor, curveColor, type Palette } from "../render/palette.js";
@@ -84,7 +84,9 @@ export class Editor {
     this.canvas = h("canvas", {
       class: "cl-canvas",
       tabindex: mode === "main" ? 0 : -1,
+      role: "img",
       "aria-label": mode === "main" ? "Curve canvas" : "Comparison canvas",
+      ...(mode === "main" ? { "aria-keyshortcuts": "ArrowLeft ArrowRight ArrowUp ArrowDown + - 0" } : {}),
       "aria-describedby": jid,
     });
     this.#ctx = this.canvas.getContext("2d")!;
@@ -357,7 +359,7 @@ export class Editor {
       const ch = changed.get(ci);
       if (dyn && ch) drawSegments(ctx, vp, good.curve, ch, { color: pal.change, width: 9, alpha: 0.45 });
       if (scene.show.comb) drawComb(ctx, vp, good.curve, 24, 1, pal.comb);
-      const stroke = { color, width: isSel ? 3 : 2.25, ...(ok ? {} : { dash: [8, 6] }) };
+      const stroke = curveStroke(color, isSel, ok);
       if (mine(ci)) drawCurvePieces(ctx, vp, good.curve, (s) => (split!.segs[s] === 1) === (pass === "dynamic"), stroke);
       else drawCurve(ctx, vp, good.curve, stroke);
       if (scene.show.ticks && isSel) drawTicks(ctx, vp, good.curve, Math.min(48, Math.max(12, 4 * good.curve.segments)), pal);

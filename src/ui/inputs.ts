@@ -42,8 +42,8 @@ export function inputInfo(c: CurveState, input: number): InputInfo {
 /** The plot style of an input: the colour of its point; dashed for vectors, grey for phantoms. */
 export function inputStyle(c: CurveState, input: number, pal: Palette): InputStyle {
   const info = inputInfo(c, input);
-  if (info.kind === "phantom") return { color: pal.muted, dash: [2, 3] };
+  if (info.kind === "phantom") return { color: pal.muted, dash: [2, 3], label: info.label };
   const color = controlColor(pal, info.point);
   const dash = info.kind === "point" ? null : info.kind === "acceleration" ? [2, 3] : [6, 3];
-  return { color, dash };
+  return { color, dash, label: info.label };
 }

@@ -107,6 +107,8 @@ export class KnotLine {
     );
     setText(this.#info, `${knots.length} knots, order ${d}${editable ? "" : c.bsplineEnds === "extra" || c.bsplineEnds === "closed" ? " (implied by the ends; pick Uniform or Clamped to edit)" : ""}`);
     this.#presets.querySelectorAll("button").forEach((b) => ((b as HTMLButtonElement).disabled = this.#app.readonly));
+    // Coincident knots stack, one target above the other: the axis grows to hold the highest stack.
+    this.#axis.style.setProperty("--stack", String(knots.length > MAX_BUTTONS ? 1 : Math.max(1, ...mult.values())));
     if (knots.length > MAX_BUTTONS) {
       this.#buttons = [];
       this.#knots.replaceChildren();

@@ -30,6 +30,7 @@ import { Notes } from "./notes.js";
 import { loadFailed, onDemand, presets } from "./on-demand.js";
 import { ParamBar } from "./param-bar.js";
 import { Store } from "./store.js";
+import { LiveRegion, SceneWatch } from "./live.js";
 import { initTheme, themePalette, type ThemeChoice } from "./theme.js";
 import { Toolbar, type ScenesMenu } from "./toolbar.js";
 import css from "./styles.css?inline";
@@ -136,6 +137,8 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
   const allowed = new Set<PanelId>(options.panels ?? PANELS);
 
   const ui: UiState = { highlight: -1, hoverT: null, drag: null, playing: false, version: 0 };
+  const speech = new LiveRegion(live);
+  const watch = new SceneWatch(store, ui, speech);
   let palette: Palette | null = null;
   let raf = 0;
   // The benchmark's measure (docs/performance.md): the JavaScript time of the input handlers
@@ -196,9 +199,8 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
       pendingFocus = name;
       invalidate();
     },
-    announce(text) {
-      live.textContent = "";
-      requestAnimationFrame(() => (live.textContent = text));
+    announce(text, o) {
+      speech.say(text, o);
     },
     loadPreset(id) {
       presets.get().then(
@@ -207,6 +209,7 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
           if (!p || destroyed) return;
           ui.playing = false;
           store.commit(p.scene(), { whole: true });
+          watch.reset();
           // The preset's view was chosen for some canvas; frame it for this one.
           fitIn = 3;
           fitSize = "";
@@ -435,6 +438,7 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
       detail: { parts: partMs, lab: labId, handler: input, frame: end - start, js: input + end - start, curves: editor.drawnCurves },
     });
     inputOpen = false;
+    watch.check(scene);
     if (scene !== notified) {
       notified = scene;
       options.onChange?.(scene);
@@ -472,6 +476,7 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
   return {
     getScene: () => store.scene,
     setScene(scene, o = {}) {
+      watch.reset();
       if (o.undoable === false) store.replace(scene);
       else store.commit(scene, { whole: true });
     },
@@ -487,6 +492,7 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
       destroyed = true;
       if (raf) cancelAnimationFrame(raf);
       param.stop();
+      speech.destroy();
       unsubscribe();
       theme.destroy();
       toolbar.menu?.destroy();

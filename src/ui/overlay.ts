@@ -14,8 +14,11 @@ import type { Scene, Vec } from "../state/scene.js";
 import { gridStep } from "../render/grid.js";
 import { toScreen, type Viewport } from "../render/viewport.js";
 import type { LabContext } from "./context.js";
+import { isClosed } from "../state/closed.js";
+import { jointLabels } from "../render/continuity.js";
 import { h } from "./dom.js";
 import { curveHandles, moveHandle, type Handle } from "./handles.js";
+import { decimalsFor, movedText, tText } from "./live.js";
 
 /** Above this many controls, only the selected one is a tab stop. */
 const TAB_ALL = 32;
@@ -141,6 +144,16 @@ export class PointOverlay {
     }
     store.replace(next);
     this.#app.setUi({ highlight: t.hd.input });
+    // A point where two pieces meet: its continuity, as the canvas's label shows it.
+    if (t.hd.kind === "point") {
+      const c = store.scene.curves[store.scene.selected];
+      const e = store.entries()[store.scene.selected];
+      if (c && e?.good && e.built.ok) {
+        const near = (p: readonly number[]) => Math.hypot(p[0]! - t.hd.pos[0], p[1]! - t.hd.pos[1]) <= 1e-9 * Math.max(1, Math.hypot(t.hd.pos[0], t.hd.pos[1]));
+        const j = jointLabels(e.good.curve, isClosed(c)).find((l) => near(l.point));
+        if (j) this.#app.announce(`Joint at t = ${tText(j.t)}: ${j.text}`, { key: "joint" });
+      }
+    }
   }
 
   #key(e: KeyboardEvent): void {
@@ -161,7 +174,10 @@ export class PointOverlay {
     // Keyboard moves land on multiples of the small step, so coordinates stay tidy.
     const snap = (x: number) => Number((Math.round(x / base) * base).toPrecision(12));
     const move = (dx: number, dy: number) => {
-      store.commit(moveHandle(scene, ci, hd, [snap(hd.pos[0] + dx), snap(hd.pos[1] + dy)]), { key: `key:${++this.#keySeq}` });
+      const to: Vec = [snap(hd.pos[0] + dx), snap(hd.pos[1] + dy)];
+      store.commit(moveHandle(scene, ci, hd, to), { key: `key:${++this.#keySeq}` });
+      // Said once the key is let go (a held key repeats): where the control came to rest.
+      this.#app.announce(movedText(hd.name, to, decimalsFor(base)), { key: "move", delay: 250 });
     };
     const points = this.#handles.filter((x) => x.kind === "point" || x.kind === "vector");
     const goTo = (i: number) => {

@@ -28,6 +28,13 @@ export class ParamBar {
   readonly #compare: ReturnType<typeof choice<string>>;
   #raf = 0;
   #last = 0;
+  /** The system asks for reduced motion: play is off (the slider still moves t by hand). */
+  readonly #calm: MediaQueryList | null = typeof matchMedia === "function" ? matchMedia("(prefers-reduced-motion: reduce)") : null;
+  readonly #calmChange = () => {
+    if (this.#calm?.matches && this.#app.ui.playing) this.#toggle();
+    this.#synced = [];
+    this.#app.invalidate();
+  };
   #synced: unknown[] = [];
 
   constructor(app: LabContext) {
@@ -52,6 +59,7 @@ export class ParamBar {
     // Embedded, the overlays fold into the slider's row: the scene chose them, and the page
     // gives the lab little height.
     const fold = app.embedded ? h("details", { class: "cl-show-fold" }, h("summary", { class: "cl-btn cl-btn-small" }, "Display"), show) : null;
+    this.#calm?.addEventListener("change", this.#calmChange);
     this.el = h(
       "div",
       { class: "cl-parambar" },
@@ -62,6 +70,7 @@ export class ParamBar {
 
   #toggle(): void {
     const playing = !this.#app.ui.playing;
+    if (playing && this.#calm?.matches) return;
     this.#app.setUi({ playing });
     if (playing) {
       this.#last = performance.now();
@@ -82,6 +91,7 @@ export class ParamBar {
 
   stop(): void {
     cancelAnimationFrame(this.#raf);
+    this.#calm?.removeEventListener("change", this.#calmChange);
   }
 
   update(scene: Scene): void {
@@ -93,6 +103,9 @@ export class ParamBar {
       if (document.activeElement !== this.#slider && Number(this.#slider.value) !== scene.t) this.#slider.value = String(scene.t);
       setText(this.#play, playing ? "❚❚" : "▶");
       setAttr(this.#play, "aria-label", playing ? "Pause" : "Play");
+      const calm = this.#calm?.matches ?? false;
+      if (this.#play.disabled !== (calm && !playing)) this.#play.disabled = calm && !playing;
+      setAttr(this.#play, "title", calm ? "Play is off: the system asks for reduced motion" : "Play");
       for (const [k, input] of this.#toggles) if (input.checked !== scene.show[k]) input.checked = scene.show[k];
       this.#compare.set(scene.compare ?? "");
     }
