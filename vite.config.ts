@@ -1,4 +1,8 @@
+import { readFileSync } from "node:fs";
+import { join } from "node:path";
+import { fileURLToPath } from "node:url";
 import { defineConfig, type Plugin } from "vitest/config";
+import { buildDocs, renderDocPage, sourceFiles } from "./scripts/docs/render.js";
 
 /**
  * In development, /curve-lab.js is the element's site entry, as `npm run build` writes it
@@ -16,10 +20,58 @@ function elementScript(): Plugin {
   };
 }
 
+/**
+ * The documentation (scripts/docs/render.ts): at build, docs/**\/*.md become docs/…html beside
+ * the app, with the API reference and plain-text copies of the sources; in development the
+ * same pages are rendered on request, and a source file opened as a page is shown as text.
+ */
+function docsSite(): Plugin {
+  let root = process.cwd();
+  return {
+    name: "curvelab-docs",
+    configResolved(config) {
+      root = config.root;
+    },
+    configureServer(server) {
+      server.middlewares.use((req, res, next) => {
+        const path = decodeURIComponent((req.url ?? "/").split(/[?#]/)[0]!);
+        const send = (type: string, body: string) => {
+          res.setHeader("content-type", type);
+          res.setHeader("cache-control", "no-store");
+          res.end(body);
+        };
+        if (path === "/docs" || path === "/docs/") {
+          res.statusCode = 302;
+          res.setHeader("location", "/docs/index.html");
+          res.end();
+          return;
+        }
+        const page = /^\/docs\/((?:[\w-]+\/)*[\w-]+)\.html$/.exec(path);
+        if (page) {
+          renderDocPage(root, `${page[1]}.md`).then(
+            (html) => (html === null ? next() : send("text/html; charset=utf-8", html)),
+            (e: unknown) => next(e),
+          );
+          return;
+        }
+        // A source link followed in the browser (not a module import): the file as text.
+        if (req.headers["sec-fetch-dest"] === "document" && /^\/src\/.+\.ts$/.test(path) && sourceFiles(root).includes(path.slice(1))) {
+          send("text/plain; charset=utf-8", readFileSync(join(root, path), "utf8"));
+          return;
+        }
+        next();
+      });
+    },
+    async generateBundle() {
+      for (const f of await buildDocs(root)) this.emitFile({ type: "asset", fileName: f.path, source: f.content });
+    },
+  };
+}
+
 export default defineConfig({
   // Relative asset paths, so the built site works from any folder of any static host.
   base: "./",
-  plugins: [elementScript()],
+  plugins: [elementScript(), docsSite()],
   build: {
     outDir: "dist/site",
     emptyOutDir: true,
@@ -38,5 +90,12 @@ export default defineConfig({
     include: ["tests/**/*.test.ts"],
     environment: "node",
     testTimeout: 60_000,
+    // The package's names, for the documentation's code samples (tests/docs/samples.test.ts).
+    alias: [
+      { find: /^curvelab$/, replacement: fileURLToPath(new URL("./src/lib/index.ts", import.meta.url)) },
+      { find: /^curvelab\/state$/, replacement: fileURLToPath(new URL("./src/state/index.ts", import.meta.url)) },
+      { find: /^curvelab\/element$/, replacement: fileURLToPath(new URL("./src/element/define.ts", import.meta.url)) },
+      { find: /^curvelab\/element\/class$/, replacement: fileURLToPath(new URL("./src/element/curve-lab.ts", import.meta.url)) },
+    ],
   },
 });

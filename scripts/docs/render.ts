@@ -1,0 +1,300 @@
+/**
+ * The documentation site: docs/**\/*.md rendered to dist/site/docs/**\/*.html, one page layout
+ * (site header, grouped navigation from docs/nav.json, the page, a footer), the generated API
+ * reference (./api.ts) and plain-text copies of the library's sources for "source" links.
+ *
+ * Pages work without JavaScript and under `Content-Security-Policy: default-src 'self'`: no
+ * inline scripts or styles; a page with a `<curve-lab>` figure loads ../curve-lab.js as a
+ * module script, and every figure carries a text of its own (the lecturer's, or the preset's
+ * title) that readers without JavaScript, and printed pages, see instead.
+ *
+ * Used by the Vite plugin in vite.config.ts (build: emit the files; dev: render on request)
+ * and by the tests in tests/docs/.
+ */
+import { existsSync, readFileSync, readdirSync } from "node:fs";
+import { dirname, join, posix, relative, sep } from "node:path";
+import { pathToFileURL } from "node:url";
+import { Marked, type Tokens } from "marked";
+import { findPreset } from "../../src/state/presets.js";
+import { apiMarkdown, extractApi } from "./api.js";
+import { slug, slugger } from "./slug.js";
+
+/** A group of docs/nav.json: its heading and its pages (paths relative to docs/). */
+export interface NavGroup {
+  readonly title: string;
+  readonly pages: readonly string[];
+}
+
+/** Pages the build writes without a Markdown file of their own under docs/. */
+export const GENERATED_PAGES: readonly string[] = ["api.md"];
+
+/** The folders whose .ts files are copied into the site as plain text. */
+export const SOURCE_DIRS: readonly string[] = ["src/lib", "src/state", "src/element"];
+
+/** A file of the built site: its path under dist/site and its contents. */
+export interface SiteFile {
+  readonly path: string;
+  readonly content: string;
+}
+
+/** A heading of a rendered page. */
+export interface Heading {
+  readonly depth: number;
+  readonly id: string;
+  readonly text: string;
+}
+
+/** The rendered body of one page. */
+export interface RenderedPage {
+  readonly title: string;
+  readonly html: string;
+  readonly headings: readonly Heading[];
+  /** Whether the page has a `<curve-lab>` figure (and so needs the element's script). */
+  readonly embeds: boolean;
+}
+
+const toPosix = (p: string) => p.split(sep).join("/");
+
+/** docs/nav.json, checked: a list of groups, each with a title and a list of page paths. */
+export function readNav(root: string): NavGroup[] {
+  const raw: unknown = JSON.parse(readFileSync(join(root, "docs/nav.json"), "utf8"));
+  const groups = (raw as { groups?: unknown })?.groups;
+  if (!Array.isArray(groups)) throw new Error("docs/nav.json: expected { \"groups\": [ { \"title\", \"pages\" }, … ] }");
+  return groups.map((g: unknown, i) => {
+    const { title, pages } = (g ?? {}) as { title?: unknown; pages?: unknown };
+    if (typeof title !== "string" || !Array.isArray(pages) || !pages.every((p) => typeof p === "string")) {
+      throw new Error(`docs/nav.json: group ${i} needs a "title" string and a "pages" list of strings`);
+    }
+    return { title, pages: pages as string[] };
+  });
+}
+
+/** Every Markdown file under docs/, as paths relative to docs/ with "/" separators, sorted. */
+export function listDocs(root: string): string[] {
+  const out: string[] = [];
+  const walk = (dir: string) => {
+    for (const e of readdirSync(dir, { withFileTypes: true })) {
+      const p = join(dir, e.name);
+      if (e.isDirectory()) walk(p);
+      else if (e.name.endsWith(".md")) out.push(toPosix(relative(join(root, "docs"), p)));
+    }
+  };
+  walk(join(root, "docs"));
+  return out.sort();
+}
+
+export { slug };
+
+/** The page title: the text of the first `# ` heading (Markdown marks removed). */
+export function titleOf(markdown: string, fallback = "curvelab"): string {
+  const m = /^# (.+)$/m.exec(markdown);
+  return m ? m[1]!.replace(/[`*_]/g, "").replace(/\[([^\]]*)\]\([^)]*\)/g, "$1").trim() : fallback;
+}
+
+const escapeHtml = (s: string) => s.replace(/&/g, "&amp;").replace(/</g, "&lt;").replace(/>/g, "&gt;").replace(/"/g, "&quot;");
+
+/** A link target rewritten for the site: a relative `x.md` (with or without #anchor) becomes `x.html`. */
+export function rewriteHref(href: string): string {
+  if (/^([a-z][a-z0-9+.-]*:|\/\/|#)/i.test(href)) return href;
+  return href.replace(/^([^#?]*?)\.md(?=$|[#?])/, "$1.html");
+}
+
+type Expand = (markdown: string, file: string) => string;
+
+/**
+ * scripts/docs/directives.ts's expandDirectives when the file exists, else identity. Loaded at
+ * run time (Vite's module runner outside Vitest), since Node cannot import TypeScript itself.
+ */
+export async function loadDirectives(root: string): Promise<Expand> {
+  const file = join(root, "scripts/docs/directives.ts");
+  if (!existsSync(file)) return (m) => m;
+  let mod: { expandDirectives?: Expand };
+  if (process.env.VITEST) mod = (await import(/* @vite-ignore */ pathToFileURL(file).href)) as typeof mod;
+  else {
+    const { runnerImport } = await import("vite");
+    mod = (await runnerImport<typeof mod>(file, { root, logLevel: "warn" })).module;
+  }
+  if (typeof mod.expandDirectives !== "function") throw new Error("scripts/docs/directives.ts does not export expandDirectives(markdown, file)");
+  return mod.expandDirectives;
+}
+
+/** The text an empty figure shows before it starts and when printed: its preset's title. */
+function figureText(attrs: string): string {
+  const preset = /\bpreset="([^"]*)"/.exec(attrs)?.[1];
+  const p = preset ? findPreset(preset) : undefined;
+  return p ? `${p.title} (${p.section})` : "An interactive curve";
+}
+
+/**
+ * Every `<curve-lab>` becomes a figure: the element (given the preset's title as its text when
+ * it has none, so that there is something to read before it starts or without JavaScript),
+ * followed by a caption shown only in print, where the live lab is hidden.
+ */
+function figures(html: string, appHref: string): string {
+  return html.replace(/(?:<p>\s*)?<curve-lab\b([^>]*)>([\s\S]*?)<\/curve-lab>(?:\s*<\/p>)?/g, (_m, attrs: string, inner: string) => {
+    const own = inner.replace(/<[^>]*>/g, "").trim();
+    const text = own || escapeHtml(figureText(attrs));
+    const state = /\bstate="([^"]*)"/.exec(attrs)?.[1];
+    const preset = /\bpreset="([^"]*)"/.exec(attrs)?.[1];
+    const link = state ? `${appHref}#${state}` : preset ? `${appHref}` : appHref;
+    const body = own ? inner.trim() : `<p>${text}</p>`;
+    return (
+      `<figure class="lab-figure"><curve-lab${attrs}>${body}</curve-lab>` +
+      `<figcaption class="print-only">Interactive figure: ${own ? own : text}${preset && !state ? ` (tutorial scene “${escapeHtml(preset)}” in the curve lab)` : ""}. ` +
+      `<a href="${escapeHtml(link)}">Open the curve lab</a></figcaption></figure>`
+    );
+  });
+}
+
+/** Renders one Markdown page (after the build-time directives) to the HTML of its `<main>`. */
+export function renderMarkdown(markdown: string, file: string): RenderedPage {
+  const depth = file.split("/").length - 1;
+  const rootHref = "../".repeat(depth + 1);
+  const headings: Heading[] = [];
+  const anchor = slugger();
+  const marked = new Marked({ gfm: true });
+  marked.use({
+    walkTokens(token) {
+      if (token.type === "link" || token.type === "image") (token as Tokens.Link).href = rewriteHref((token as Tokens.Link).href);
+    },
+    renderer: {
+      heading({ tokens, depth: level }) {
+        const inner = this.parser.parseInline(tokens);
+        const text = inner.replace(/<[^>]*>/g, "").replace(/&amp;/g, "&").replace(/&lt;/g, "<").replace(/&gt;/g, ">").replace(/&quot;/g, '"').replace(/&#39;/g, "'");
+        const id = anchor(text);
+        headings.push({ depth: level, id, text });
+        if (level === 1) return `<h1 id="${id}">${inner}</h1>\n`;
+        return `<h${level} id="${id}">${inner} <a class="anchor" href="#${id}" aria-label="Link to “${escapeHtml(text)}”">#</a></h${level}>\n`;
+      },
+      code({ text, lang }) {
+        const language = (lang ?? "").split(/\s+/)[0] ?? "";
+        const cls = language ? ` class="language-${escapeHtml(language)}"` : "";
+        // Focusable, so that keyboard readers can scroll a wide block.
+        return `<pre tabindex="0"><code${cls}>${escapeHtml(text)}</code></pre>\n`;
+      },
+    },
+  });
+  const md = marked.parse(markdown, { async: false });
+  let html = figures(md, `${rootHref}index.html`);
+  // Links in raw HTML too (an <a href="x.md"> inside a figure or a table).
+  html = html.replace(/\bhref="([^"]*)"/g, (_m, h: string) => `href="${rewriteHref(h)}"`);
+  return { title: titleOf(markdown), html, headings, embeds: /<curve-lab\b/.test(html) };
+}
+
+/** A page of the site: header, navigation, the rendered page, footer. */
+export function pageHtml(file: string, page: RenderedPage, nav: readonly NavGroup[], titles: ReadonlyMap<string, string>): string {
+  const depth = file.split("/").length - 1;
+  const up = "../".repeat(depth);
+  const root = `${up}../`;
+  const href = (target: string) => posix.relative(posix.dirname(`/${file}`), `/${target}`).replace(/\.md$/, ".html");
+  // A page the navigation names but the site does not have yet is left out (tests/docs/nav.test.ts reports it).
+  const navHtml = nav
+    .map((g) => ({ ...g, pages: g.pages.filter((p) => titles.has(p)) }))
+    .filter((g) => g.pages.length > 0)
+    .map((g) => {
+      const id = `nav-${slug(g.title)}`;
+      const items = g.pages
+        .map((p) => `<li><a href="${href(p)}"${p === file ? ' aria-current="page"' : ""}>${escapeHtml(titles.get(p) ?? p)}</a></li>`)
+        .join("");
+      return `<h2 class="nav-group" id="${id}">${escapeHtml(g.title)}</h2><ul aria-labelledby="${id}">${items}</ul>`;
+    })
+    .join("\n");
+  const toc = page.headings.filter((h) => h.depth === 2);
+  const tocHtml =
+    toc.length >= 3
+      ? `<nav class="toc" aria-label="On this page"><p class="toc-title">On this page</p><ul>${toc.map((h) => `<li><a href="#${h.id}">${escapeHtml(h.text)}</a></li>`).join("")}</ul></nav>`
+      : "";
+  const source = `docs/${file}`;
+  return `<!doctype html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<meta name="color-scheme" content="light dark">
+<title>${escapeHtml(page.title)} — curvelab documentation</title>
+<link rel="icon" href="${root}favicon.svg" type="image/svg+xml">
+<link rel="stylesheet" href="${root}docs.css">
+${page.embeds ? `<script type="module" src="${root}curve-lab.js"></script>\n` : ""}</head>
+<body>
+<a class="skip" href="#content">Skip to the content</a>
+<header class="site">
+<a class="site-name" href="${up}index.html">curvelab <span>documentation</span></a>
+<nav class="site-links" aria-label="Site"><a href="${root}index.html">Open the curve lab</a><a href="${root}embed-demo.html">Sample lecture page</a><a href="${up}api.html">API</a></nav>
+</header>
+<div class="layout">
+<nav class="docs-nav" aria-label="Documentation">
+${navHtml}
+</nav>
+<main id="content">
+${tocHtml ? page.html.replace(/(<\/h1>\n)/, `$1${tocHtml}\n`) : page.html}
+</main>
+</div>
+<footer class="site">
+<p>curvelab — the mathematics of Gleicher’s <cite>A Curve Tutorial for Introductory Computer Graphics</cite>, live. MIT licence.</p>
+<p>This page is written in <code>${escapeHtml(source)}</code>. <a href="${root}index.html">Open the curve lab</a> · <a href="${up}index.html">Documentation home</a></p>
+</footer>
+</body>
+</html>
+`;
+}
+
+/** The titles of the nav's pages: the first heading of each file (the API page's own). */
+export function pageTitles(root: string, nav: readonly NavGroup[]): Map<string, string> {
+  const titles = new Map<string, string>();
+  for (const g of nav) {
+    for (const p of g.pages) {
+      const f = join(root, "docs", p);
+      if (p === "api.md") titles.set(p, "API reference");
+      else if (existsSync(f)) titles.set(p, titleOf(readFileSync(f, "utf8"), p));
+    }
+  }
+  return titles;
+}
+
+/** The Markdown of one page: the file under docs/ (directives expanded), or a generated page. */
+export function pageMarkdown(root: string, file: string, expand: Expand): string | null {
+  if (file === "api.md") return apiMarkdown(extractApi(root));
+  const f = join(root, "docs", file);
+  if (!existsSync(f)) return null;
+  return expand(readFileSync(f, "utf8"), `docs/${file}`);
+}
+
+/** One page of the site, for the dev server: `file` relative to docs/ ("families/hermite.md"). */
+export async function renderDocPage(root: string, file: string): Promise<string | null> {
+  const md = pageMarkdown(root, file, await loadDirectives(root));
+  if (md === null) return null;
+  const nav = readNav(root);
+  return pageHtml(file, renderMarkdown(md, file), nav, pageTitles(root, nav));
+}
+
+/** The .ts files of SOURCE_DIRS, relative to the repository. */
+export function sourceFiles(root: string): string[] {
+  const out: string[] = [];
+  const walk = (dir: string) => {
+    for (const e of readdirSync(join(root, dir), { withFileTypes: true })) {
+      const p = `${dir}/${e.name}`;
+      if (e.isDirectory()) walk(p);
+      else if (e.name.endsWith(".ts")) out.push(p);
+    }
+  };
+  for (const d of SOURCE_DIRS) walk(d);
+  return out.sort();
+}
+
+/** Every file the docs add to the site: the pages (docs/…html) and the source copies (src/…ts). */
+export async function buildDocs(root: string): Promise<SiteFile[]> {
+  const expand = await loadDirectives(root);
+  const nav = readNav(root);
+  const titles = pageTitles(root, nav);
+  const files: SiteFile[] = [];
+  for (const file of [...new Set([...listDocs(root), ...GENERATED_PAGES])]) {
+    const md = pageMarkdown(root, file, expand);
+    if (md === null) continue;
+    files.push({ path: `docs/${file.replace(/\.md$/, ".html")}`, content: pageHtml(file, renderMarkdown(md, file), nav, titles) });
+  }
+  for (const src of sourceFiles(root)) files.push({ path: src, content: readFileSync(join(root, src), "utf8") });
+  return files;
+}
+
+/** The repository root, from this file's place in it. */
+export const REPO_ROOT = join(dirname(new URL(import.meta.url).pathname), "../..");
