@@ -145,6 +145,12 @@ function unwatch(el: Element): void {
   observer?.unobserve(el);
 }
 
+/**
+ * The `<curve-lab>` element's class: the curve lab in a shadow root, sized by its `height`,
+ * showing the scene of its `state` or `preset` attribute (CURVE_LAB_ATTRIBUTES), started when it
+ * comes into view. It sends a bubbling, composed `change` event whose `detail` is the new state
+ * string. Register it with `defineCurveLab` (or import "curvelab/element").
+ */
 export class CurveLabElement extends Base {
   static readonly observedAttributes: readonly string[] = CURVE_LAB_ATTRIBUTES;
 

@@ -11,6 +11,9 @@ import { CurveLabElement } from "./curve-lab.js";
 
 export { CurveLabElement, CURVE_LAB_ATTRIBUTES, DEFAULT_HEIGHT, CHANGE_DELAY_MS, PRESETS_NOT_LOADED, SETTINGS_PANEL, parsePanels, resolveScene, safeAppUrl, type PresetLookup, type Resolved } from "./curve-lab.js";
 
+/**
+ * Options of `defineCurveLab`.
+ */
 export interface DefineOptions {
   /**
    * The app page "Open in full app" links to (the state is added as its hash); a folder URL

@@ -25,6 +25,11 @@ function table(c: PolyCurve): SegmentLengths {
  * The length of the curve between parameters t0 and t1 (default: the whole domain),
  * ∫|f′(t)| dt, to about 1e-13 relative error (at worst 1e-10 through cusps). t1 < t0 gives
  * the negative length.
+ * @param t0 - start parameter (default: the start of the domain)
+ * @param t1 - end parameter (default: the end of the domain)
+ * @returns the length, in the units of the control points
+ * @throws {TypeError} when `curve` is not a Curve, or t0 or t1 is not a finite number
+ * @throws {RangeError} when t0 or t1 is outside the domain
  */
 export function arcLength(curve: Curve, t0?: number, t1?: number): number {
   const c = toPolyCurve(curve);
@@ -47,6 +52,10 @@ export function arcLength(curve: Curve, t0?: number, t1?: number): number {
 /**
  * The parameter t at which the arc length from the start of the domain equals s, to about
  * 1e-12 of the domain's width. s outside [0, length] is a RangeError.
+ * @param s - the arc length from the start, in [0, arcLength(curve)]
+ * @returns t in the curve's domain
+ * @throws {TypeError} when `curve` is not a Curve or `s` is not a finite number
+ * @throws {RangeError} when `s` is outside [0, length]
  */
 export function parameterAtLength(curve: Curve, s: number): number {
   const c = toPolyCurve(curve);
@@ -83,6 +92,10 @@ function segmentOfLength(cum: ArrayLike<number>, s: number): number {
  * `count` ≥ 2 points at equal arc-length spacing from the start of the curve to its end,
  * interleaved ([x0, y0, x1, y1, …] for 2-D, every coordinate for higher dimensions), into
  * `out` when given (a RangeError if it is too short). Position error ≤ 1e-9 of the length.
+ * @param count - the number of points, an integer ≥ 2
+ * @throws {TypeError} when `curve` is not a Curve, `count` is not an integer or `out` is not a
+ *   Float64Array
+ * @throws {RangeError} when `count` < 2 or `out` is too short
  */
 export function sampleByLength(curve: Curve, count: number, out?: Float64Array): Float64Array {
   const c = toPolyCurve(curve);

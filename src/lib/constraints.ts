@@ -78,6 +78,13 @@ function checkConstraints(constraints: readonly Constraint[]): void {
  * The constraint matrix C of Section 3.1.1: `(n+1) × (n+1)` for n + 1 constraints, row i
  * expressing constraint i on the power coefficients a_0 … a_n. For "f^(d)(u) = p_i" the row is
  * `[d-th derivative of u^k]_k`, e.g. f′(u₀) gives `[0, 1, 2u₀, 3u₀², …]`.
+ * @param constraints - `{ u, derivative? }` each: u in the segment's local parameter, derivative
+ *   0 (the default) or more
+ * @returns C, one row per constraint, one column per power u^0 … u^n
+ * @throws {TypeError} when `constraints` is empty or not an array, or a constraint has no finite
+ *   u
+ * @throws {RangeError} when a derivative is not a non-negative integer, or is n + 1 or more (it
+ *   would vanish on every cubic of the set)
  */
 export function constraintMatrix(constraints: readonly Constraint[]): number[][] {
   checkConstraints(constraints);
@@ -109,6 +116,14 @@ function invert(c: number[][], mix: Matrix | undefined): number[][] | null {
  *
  * Throws `SingularConstraintsError` when the constraints do not fix the polynomial, naming
  * the first constraint that depends on the others.
+ * @param constraints - one per control: `{ u, derivative? }`, u in the segment's local parameter
+ * @param mix - rows of weights of the controls, one row per constraint (default: the identity)
+ * @returns B, (n+1) × (n+1) for n + 1 constraints, rows indexed by power
+ * @throws {SingularConstraintsError} when the constraints do not fix a polynomial (one is a
+ *   combination of others)
+ * @throws {TypeError} when a constraint is not `{ u, derivative? }` with a finite u
+ * @throws {RangeError} when a derivative is not a non-negative integer or `mix` is not one row
+ *   per constraint
  */
 export function basisMatrix(constraints: readonly Constraint[], mix?: Matrix): number[][] {
   const c = constraintMatrix(constraints);

@@ -43,6 +43,9 @@ function bell(n: number, k: number, x: readonly number[], memo: Map<number, numb
 const norm = (v: readonly number[]) => (v.length === 2 ? Math.hypot(v[0]!, v[1]!) : Math.hypot(...v));
 const dot = (a: readonly number[], b: readonly number[]) => a.reduce((s, x, i) => s + x * b[i]!, 0);
 
+/**
+ * The continuity of a curve at a parameter, as `continuityAt` measures it.
+ */
 export interface Continuity {
   /** Highest n with C(n) at the joint: −1 if the positions differ, Infinity off the joints. */
   readonly C: number;
@@ -57,6 +60,10 @@ export interface Continuity {
  * comparable). At the ends of the domain the end of the last segment is compared with the
  * start of the first, which is what a closed curve's seam means; an open curve's ends give
  * −1. Infinity where t is not a joint, and where the two sides are one polynomial.
+ * @param t - the parameter of a joint (elsewhere the curve is C∞)
+ * @param tolerance - relative tolerance for equal derivatives (default 1e-9)
+ * @throws {TypeError} when `curve` is not a Curve, or `t` or `tolerance` is not a finite number
+ * @throws {RangeError} when `t` is outside the domain
  */
 export function continuityAt(curve: Curve, t: number, tolerance = 1e-9): Continuity {
   const c = toPolyCurve(curve);
@@ -118,6 +125,11 @@ export function continuityAt(curve: Curve, t: number, tolerance = 1e-9): Continu
  * Curvature at t: for plane curves the signed κ = (x′y″ − y′x″)/|f′|³ (positive turning
  * left), for higher dimensions its magnitude √(|f′|²|f″|² − (f′·f″)²)/|f′|³. Infinity at a
  * point where the curve stops (f′ = 0).
+ * @param t - the parameter, in the curve's domain
+ * @returns κ, in 1/(units of the control points)
+ * @throws {TypeError} when `curve` is not a Curve or `t` is not a finite number
+ * @throws {RangeError} when `t` is outside the domain or the points have fewer than two
+ *   coordinates
  */
 export function curvature(curve: Curve, t: number): number {
   const c = toPolyCurve(curve);

@@ -18,9 +18,18 @@ import { finite, oneOf, points as checkPoints } from "./validate.js";
  * four points that shape a cardinal segment with the given tension.
  */
 export type CubicForm = "hermite" | "bezier" | "bspline" | "cardinal";
+/**
+ * The forms `convertSegment` and `cubicBasis` know.
+ */
 export const CUBIC_FORMS: readonly CubicForm[] = ["hermite", "bezier", "bspline", "cardinal"];
 
-/** The basis matrix of a cubic form, each from the constraint engine. */
+/**
+ * The basis matrix of a cubic form, each from the constraint engine.
+ * @param form - 'hermite', 'bezier', 'bspline' or 'cardinal'
+ * @param tension - for 'cardinal' (default 0)
+ * @throws {RangeError} when `form` is not one of CUBIC_FORMS
+ * @throws {TypeError} when `tension` is not a finite number
+ */
 export function cubicBasis(form: CubicForm, tension = 0): number[][] {
   const f = oneOf(form, "form", CUBIC_FORMS, "hermite");
   switch (f) {
@@ -41,6 +50,13 @@ export function cubicBasis(form: CubicForm, tension = 0): number[][] {
 /**
  * The controls of the same cubic segment in another form. Throws a RangeError when the
  * target form cannot express it (a cardinal segment with tension 1 has zero end tangents).
+ * @param controls - the segment's four controls in the `from` form
+ * @param options - `tension` of a cardinal `from` (and `to`, unless `toTension` is given),
+ *   default 0
+ * @throws {TypeError} when `controls` is not an array of points with finite coordinates, all of
+ *   one dimension
+ * @throws {RangeError} when there are not four controls, a form is unknown, or the `to` form
+ *   cannot express the segment
  */
 export function convertSegment(
   controls: readonly Point[],

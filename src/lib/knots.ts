@@ -13,6 +13,10 @@ function check(count: number, order: number): void {
 /**
  * Uniform knots start, start + step, … (§6.3 ways 1 and 2: restrict the parameter to the
  * useful range [u_{d−1}, u_n], or add control points and knots beyond the ends).
+ * @param count - the number of control points, at least `order`
+ * @param order - d, an integer ≥ 1
+ * @throws {TypeError} when a number is not finite, or `count` or `order` is not an integer
+ * @throws {RangeError} when `order` < 1, `count` < `order`, or `step` is not positive
  */
 export function uniformKnots(count: number, order: number, start = 0, step = 1): number[] {
   check(count, order);
@@ -27,6 +31,10 @@ export function uniformKnots(count: number, order: number, start = 0, step = 1):
  * between, so the curve starts at the first control point and ends at the last (§6.3,
  * "repeat the first and last knot"). The domain is [start, end], by default
  * [0, count − order + 1] (one unit per span).
+ * @param count - the number of control points, at least `order`
+ * @param order - d, an integer ≥ 1
+ * @throws {TypeError} when a number is not finite, or `count` or `order` is not an integer
+ * @throws {RangeError} when `order` < 1, `count` < `order`, or `end` is not greater than `start`
  */
 export function clampedKnots(count: number, order: number, start = 0, end = count - order + 1): number[] {
   check(count, order);

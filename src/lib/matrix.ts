@@ -4,6 +4,10 @@
  */
 import type { Matrix } from "./types.js";
 
+/**
+ * The n × n identity matrix.
+ * @param n - its size
+ */
 export function identity(n: number): number[][] {
   const m: number[][] = [];
   for (let i = 0; i < n; i++) {
@@ -14,7 +18,10 @@ export function identity(n: number): number[][] {
   return m;
 }
 
-/** A · B. */
+/**
+ * A · B.
+ * @throws {RangeError} when a's rows are not as long as b is tall
+ */
 export function multiply(a: Matrix, b: Matrix): number[][] {
   const n = a.length;
   const k = b.length;
@@ -35,6 +42,9 @@ export function multiply(a: Matrix, b: Matrix): number[][] {
   return out;
 }
 
+/**
+ * Aᵀ: rows become columns. A new matrix; `a` is not changed.
+ */
 export function transpose(a: Matrix): number[][] {
   const rows = a.length;
   const cols = rows === 0 ? 0 : a[0]!.length;
@@ -99,7 +109,10 @@ export function solve(a: Matrix, b: Matrix): number[][] | null {
   return w.map((row) => row.slice(n));
 }
 
-/** A⁻¹, or null when A is singular. */
+/**
+ * A⁻¹, or null when A is singular.
+ * @throws {RangeError} when A is not square
+ */
 export function inverse(a: Matrix): number[][] | null {
   return solve(a, identity(a.length));
 }

@@ -79,6 +79,8 @@ function falling(n: number, m: number): number {
  * The curve value behind every factory. Read-only after construction; the fields are for
  * the library's own operations (sampling, arc length, drawing), which read the
  * coefficients directly.
+ * @throws {RangeError} (constructor) when there is no non-empty segment, the segments do not
+ *   follow one another, or the coefficients overflow to infinity
  */
 export class PolyCurve implements Curve {
   readonly domain: readonly [number, number];

@@ -12,6 +12,11 @@ import { finite, integer } from "./validate.js";
  * an ulp), j = 0 … perSegment − 1, then the curve's end point: (segments · perSegment + 1) points, interleaved [x0, y0, x1, y1, …]. Writes into
  * `out` when given (a RangeError if it is too short) and returns it; nothing is allocated
  * per sample.
+ * @param perSegment - samples per segment, an integer ≥ 1
+ * @returns the coordinates of the points, interleaved
+ * @throws {TypeError} when `curve` is not a Curve, `perSegment` is not an integer, or `out` is
+ *   not a Float64Array
+ * @throws {RangeError} when `perSegment` < 1 or `out` is too short
  */
 export function sample(curve: Curve, perSegment: number, out?: Float64Array): Float64Array {
   const c = toPolyCurve(curve);
@@ -168,6 +173,9 @@ function cubicOf(c: PolyCurve, s: number, u0: number, u1: number, out: number[])
   return out;
 }
 
+/**
+ * Options of `drawPath`.
+ */
 export interface DrawOptions {
   /**
    * For segments of degree above 3, which have no exact cubic form: the largest distance
@@ -182,6 +190,11 @@ export interface DrawOptions {
  * exact bezierCurveTo per segment of degree 2 or 3, and cubic Hermite pieces within
  * `tolerance` for higher degrees. A moveTo starts every piece that does not begin where the
  * previous one ended (the curve is discontinuous there); a degree-0 segment is a dot.
+ * @param sink - a CanvasRenderingContext2D, a Path2D, or anything with moveTo, lineTo and
+ *   bezierCurveTo
+ * @throws {TypeError} when `curve` is not a Curve or `tolerance` is not a finite number
+ * @throws {RangeError} when `tolerance` is not positive or the points have fewer than two
+ *   coordinates
  */
 export function drawPath(curve: Curve, sink: PathSink, options: DrawOptions = {}): void {
   const c = toPolyCurve(curve);
@@ -245,12 +258,21 @@ export function drawPath(curve: Curve, sink: PathSink, options: DrawOptions = {}
   }
 }
 
+/**
+ * Options of `svgPath`: those of `drawPath` and the number of decimals.
+ */
 export interface SvgOptions extends DrawOptions {
   /** Decimal places written (default 3). */
   readonly precision?: number;
 }
 
-/** The curve as the `d` attribute of an SVG path: "M x y C … L …". */
+/**
+ * The curve as the `d` attribute of an SVG path: "M x y C … L …".
+ * @param options - `precision`, decimal places (integer ≥ 0, default 3), and `tolerance` as for
+ *   `drawPath`
+ * @throws {TypeError} or {RangeError} as `drawPath` does, and when `precision` is not an integer
+ *   ≥ 0
+ */
 export function svgPath(curve: Curve, options: SvgOptions = {}): string {
   const digits = integer(options.precision ?? 3, "precision", 0);
   const f = (x: number) => {

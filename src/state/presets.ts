@@ -5,6 +5,9 @@
  */
 import { makeCurveState, makeScene, type CurveState, type LabConstraint, type Scene, type Vec } from "./scene.js";
 
+/**
+ * A tutorial scene of the Tutorial scenes menu.
+ */
 export interface Preset {
   /** Stable id, used in URLs (`preset` field) and the embed's `preset` attribute. */
   readonly id: string;
@@ -40,6 +43,10 @@ const ARC = 2 * (4 / 3) * (Math.SQRT2 - 1);
 /** The unit square's Bézier of Exercise 6.4 EX2, scaled by 4 and moved onto the grid. */
 const EX2: Vec[] = [[3, 1], [3, 5], [7, 5], [7, 1]];
 
+/**
+ * The tutorial scenes: every figure (1–11) and exercise of the tutorial, and a few ideas, in menu
+ * order. An embed names one with `preset="id"`.
+ */
 export const PRESETS: readonly Preset[] = [
   {
     id: "fig1-pieces",

@@ -19,6 +19,9 @@ export type Family =
   | "bspline"
   | "constraints";
 
+/**
+ * Every curve family a scene can hold, in the order the app lists them.
+ */
 export const FAMILIES: readonly Family[] = [
   "polyline",
   "midpointChain",
@@ -50,12 +53,19 @@ export const FAMILY_LABELS: Readonly<Record<Family, string>> = Object.freeze({
   constraints: "Constraint lab (§3)",
 });
 
+/**
+ * A point or vector of the plane, in world units (y up).
+ */
 export type Vec = [number, number];
 
 /** Ends of cardinal, Catmull-Rom and Kochanek–Bartels curves (library `TangentEnds`). */
 export type TangentEnds = "none" | "natural" | "closed";
 /** The tutorial's four ways to handle a B-spline's ends (§6.3), plus knots edited by hand. */
 export type BSplineEnds = "restricted" | "extra" | "closed" | "clamped" | "custom";
+/**
+ * End conditions of the natural spline in a scene (`naturalSpline`'s `ends` without given
+ * derivatives).
+ */
 export type NaturalEnds = "natural" | "not-a-knot" | "closed";
 /** How the natural spline places its points in t. */
 export type Spacing = "uniform" | "centripetal" | "chordal";
@@ -68,6 +78,11 @@ export interface LabConstraint {
   mix?: number[];
 }
 
+/**
+ * One curve of a scene: its family, control points and every family's settings (only the family's
+ * own are used; the others are kept so that switching family back loses nothing). Defaults:
+ * CURVE_DEFAULTS.
+ */
 export interface CurveState {
   family: Family;
   /** Control points in world units (y up). */
@@ -101,9 +116,18 @@ export interface CurveState {
   visible: boolean;
 }
 
+/**
+ * A panel beside the canvas: the blending functions, the basis matrix, the constraint lab.
+ */
 export type PanelId = "blending" | "matrix" | "lab";
+/**
+ * The panels, in the order they are shown.
+ */
 export const PANELS: readonly PanelId[] = ["blending", "matrix", "lab"];
 
+/**
+ * What the canvas draws besides the curves.
+ */
 export interface ShowFlags {
   /** Control polygon. */
   polygon: boolean;
@@ -119,6 +143,9 @@ export interface ShowFlags {
   tangent: boolean;
 }
 
+/**
+ * The canvas's view of the world: centre and zoom.
+ */
 export interface View {
   /** World point at the centre of the canvas. */
   x: number;
@@ -127,6 +154,11 @@ export interface View {
   zoom: number;
 }
 
+/**
+ * Everything the curve lab shows: the curves, the selection, the parameter slider, the view, the
+ * panels and display flags. This is what a link, an embed's `state` and an exported JSON file
+ * carry (docs/state-format.md).
+ */
 export interface Scene {
   version: 1;
   curves: CurveState[];
@@ -166,6 +198,9 @@ export const CURVE_DEFAULTS: Readonly<Omit<CurveState, "points" | "family">> = O
   visible: true,
 } as Omit<CurveState, "points" | "family">);
 
+/**
+ * A scene's values when a link or a file leaves them out (the curves are required).
+ */
 export const SCENE_DEFAULTS: Readonly<Omit<Scene, "curves">> = Object.freeze({
   version: 1,
   selected: 0,

@@ -25,6 +25,9 @@ export function binomial(n: number, k: number): number {
  * §6.1 text gives the factor as the degree). Taylor constraints at one point make C
  * diagonal (k!), so the inversion is exact at any degree; the §6.4 EX1 form (f(0), f′(0),
  * f(1), f′(1)) gives the same matrix for the cubic and is checked against it in the tests.
+ * @param degree - n, an integer of at least 1
+ * @throws {TypeError} when `degree` is not an integer
+ * @throws {RangeError} when `degree` is less than 1
  */
 export function bezierConstraints(degree: number): { constraints: Constraint[]; mix: number[][] } {
   integer(degree, "degree", 1);
@@ -49,6 +52,9 @@ const bezierBases = new Map<number, number[][]>();
  * `bezierConstraints(n)`. Every entry is an integer; above degree 17 the factorials in the
  * constraints exceed 2⁵³, so the derived entries are rounded to the integers they approximate
  * (to ~1e-16 relative), and a larger disagreement is an error.
+ * @param degree - n, an integer of at least 1
+ * @throws {TypeError} when `degree` is not an integer
+ * @throws {RangeError} when `degree` is less than 1
  */
 export function bezierBasis(degree: number): number[][] {
   let b = bezierBases.get(degree);
@@ -82,7 +88,13 @@ function bezierPieces(pts: number[][], degree: number, segments: number): PieceS
   return pieces;
 }
 
-/** One Bézier segment of degree `points.length − 1` on t ∈ [0, 1]. */
+/**
+ * One Bézier segment of degree `points.length − 1` on t ∈ [0, 1].
+ * @param points - the control points, at least 2; the degree is one less than their number
+ * @throws {TypeError} when `points` is not an array of points with finite coordinates, all of one
+ *   dimension
+ * @throws {RangeError} when there are fewer than 2 points
+ */
 export function bezier(points: readonly Point[]): PolyCurve {
   const pts = checkPoints(points, "points", 2, "a Bézier curve");
   const degree = pts.length - 1;
@@ -98,6 +110,12 @@ export function bezier(points: readonly Point[]): PolyCurve {
  * A piecewise Bézier curve: segment k uses points[k·degree … (k+1)·degree] and spans
  * t ∈ [k, k+1]; neighbours share their end point (the shared-point scheme of §4.2). Needs
  * `degree·m + 1` points for m segments.
+ * @param degree - of every segment, an integer of at least 1 (default 3)
+ * @throws {TypeError} when `points` is not an array of points with finite coordinates, all of one
+ *   dimension
+ * @throws {TypeError} when `degree` is not an integer
+ * @throws {RangeError} when `degree` is less than 1, or the number of points is not degree·m + 1
+ *   for some m ≥ 1
  */
 export function bezierSpline(points: readonly Point[], degree = 3): PolyCurve {
   integer(degree, "degree", 1);
@@ -118,6 +136,11 @@ export function bezierSpline(points: readonly Point[], degree = 3): PolyCurve {
 /**
  * De Casteljau's construction (§6.1.1, Figure 7): `levels[0]` are the control points, each
  * next level lerps neighbours by u, and the last level is the single point f(u).
+ * @param u - the parameter, usually in [0, 1]
+ * @throws {TypeError} when `points` is not an array of points with finite coordinates, all of one
+ *   dimension
+ * @throws {RangeError} when there are no points
+ * @throws {TypeError} when `u` is not a finite number
  */
 export function deCasteljau(points: readonly Point[], u: number): number[][][] {
   const pts = checkPoints(points, "points", 1, "de Casteljau's construction");
@@ -139,6 +162,10 @@ export function deCasteljau(points: readonly Point[], u: number): number[][][] {
 /**
  * Splits a Bézier segment at u into two of the same degree: `left` covers [0, u], `right`
  * [u, 1]. The outer edges of de Casteljau's triangle are their control points.
+ * @param u - where to split, usually in (0, 1) (default 0.5)
+ * @throws {TypeError} when `points` is not an array of points with finite coordinates, all of one
+ *   dimension
+ * @throws {TypeError} when `u` is not a finite number
  */
 export function splitBezier(points: readonly Point[], u = 0.5): { left: number[][]; right: number[][] } {
   const levels = deCasteljau(points, u);
@@ -151,6 +178,11 @@ export function splitBezier(points: readonly Point[], u = 0.5): { left: number[]
 /**
  * Raises the degree of a Bézier segment by `times` without changing the curve:
  * q_i = (i/(n+1)) p_{i−1} + (1 − i/(n+1)) p_i.
+ * @param times - how many degrees to add, an integer ≥ 0 (default 1)
+ * @throws {TypeError} when `points` is not an array of points with finite coordinates, all of one
+ *   dimension
+ * @throws {TypeError} when `times` is not an integer
+ * @throws {RangeError} when there are no points or `times` is negative
  */
 export function elevateBezier(points: readonly Point[], times = 1): number[][] {
   let pts = checkPoints(points, "points", 1, "degree elevation");

@@ -113,6 +113,11 @@ export function basisDerivatives(knots: readonly number[], j: number, p: number,
  * the constraint engine from the Taylor constraints f^(k)(0), k = 0 … p: the mix row k holds
  * h^k times the k-th derivative of each active basis function at u_j (from the right), so
  * B = C⁻¹ · mix with C = diag(k!).
+ * @param knots - the knot vector
+ * @param order - d, an integer ≥ 1
+ * @param j - the span, from knot j to knot j + 1
+ * @throws {RangeError} when span j is too short to evaluate (zero width or within rounding of
+ *   it), or the arguments are out of range
  */
 export function spanBasis(knots: readonly number[], order: number, j: number): number[][] {
   const p = order - 1;
@@ -127,6 +132,10 @@ export function spanBasis(knots: readonly number[], order: number, j: number): n
   return familyBasis(taylorConstraints(p), mix);
 }
 
+/**
+ * Options of `bspline`, `deBoor` and `insertKnot`: the order and the knot vector. `clampedKnots`
+ * and `uniformKnots` make the usual ones.
+ */
 export interface BSplineOptions {
   /** d = degree + 1, at least 1 and at most the number of points. */
   readonly order: number;
@@ -134,7 +143,16 @@ export interface BSplineOptions {
   readonly knots: readonly number[];
 }
 
-/** A B-spline curve f(t) = Σ_k p_k B_{k,d}(t) on [u_{d−1}, u_n]. */
+/**
+ * A B-spline curve f(t) = Σ_k p_k B_{k,d}(t) on [u_{d−1}, u_n].
+ * @param options - `order` d (degree + 1) and `knots`, points.length + d non-decreasing values
+ * @throws {TypeError} when `points` is not an array of points with finite coordinates, all of one
+ *   dimension
+ * @throws {TypeError} when `options` is missing, `order` is not an integer, or a knot is not a
+ *   finite number
+ * @throws {RangeError} when `order` is less than 1 or more than the number of points, the knots
+ *   are not points.length + order non-decreasing values, or the domain is empty
+ */
 export function bspline(points: readonly Point[], options: BSplineOptions): PolyCurve {
   if (typeof options !== "object" || options === null) throw new TypeError("bspline needs options { order, knots }");
   const d = integer(options.order, "order", 1);
@@ -228,6 +246,12 @@ function blossom(ctrl: readonly (readonly number[])[], knots: readonly number[],
 /**
  * The closed uniform B-spline of §6.3 (way 3): the first d − 1 points are used again after
  * the last, on uniform knots 0, 1, 2, …, so the curve is one C(d−2) loop over t ∈ [d−1, n+d−1].
+ * @param options - `order` d, an integer from 1 to the number of points
+ * @throws {TypeError} when `points` is not an array of points with finite coordinates, all of one
+ *   dimension
+ * @throws {TypeError} when `options` is missing or `order` is not an integer
+ * @throws {RangeError} when `order` is less than 1, or there are fewer points than the order (or
+ *   than 2)
  */
 export function closedBspline(points: readonly Point[], options: { readonly order: number }): PolyCurve {
   if (typeof options !== "object" || options === null) throw new TypeError("closedBspline needs options { order }");
@@ -243,6 +267,14 @@ export function closedBspline(points: readonly Point[], options: { readonly orde
  * Cox–de Boor B_{i,order}(t) over the whole knot range (§6.2): right-continuous at knots,
  * the left limit at the very last knot, 0 outside [u_0, u_{m−1}]. Spans of zero length
  * contribute nothing (0/0 := 0).
+ * @param knots - the knot vector, non-decreasing
+ * @param order - d, an integer ≥ 1
+ * @param i - which basis function, 0 … knots.length − order − 1
+ * @param t - where, anywhere on the real line
+ * @throws {TypeError} when an argument is not a (finite, integer where needed) number, or `knots`
+ *   is not an array of them
+ * @throws {RangeError} when the knots decrease, there are fewer than order + 1 of them, or `i` is
+ *   out of range
  */
 export function bsplineBasis(knots: readonly number[], order: number, i: number, t: number): number {
   const d = integer(order, "order", 1);
@@ -286,6 +318,9 @@ export function bsplineBasis(knots: readonly number[], order: number, i: number,
  * De Boor's construction for the curve at t, the B-spline analogue of de Casteljau's:
  * `levels[0]` are the d control points active at t, each next level blends neighbours, and
  * the last level is [f(t)]. `span` is the knot span used.
+ * @param t - the parameter, in the curve's domain
+ * @throws {TypeError} or {RangeError} for the inputs `bspline` rejects, or when `t` is not a
+ *   finite number in the domain
  */
 export function deBoor(points: readonly Point[], options: BSplineOptions, t: number): { span: number; levels: number[][][] } {
   const curve = bspline(points, options); // validates, and gives the domain check
@@ -316,6 +351,11 @@ export function deBoor(points: readonly Point[], options: BSplineOptions, t: num
  * Boehm's knot insertion: the same curve with the knot t added `times` times, one more
  * control point each time. t must lie in the domain, and no knot may end up with
  * multiplicity above the order.
+ * @param t - the new knot, in the domain
+ * @param times - how many times to insert it, an integer ≥ 0 (default 1)
+ * @throws {TypeError} or {RangeError} for the inputs `bspline` rejects
+ * @throws {RangeError} when `t` is outside the domain or the knot's multiplicity would exceed the
+ *   order
  */
 export function insertKnot(
   points: readonly Point[],

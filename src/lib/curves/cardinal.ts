@@ -8,6 +8,9 @@ import { finite } from "../validate.js";
 import type { PolyCurve } from "../polynomial.js";
 import { add, tangentSpline, type Combo, type Grid, type TangentEnds } from "./tangent-spline.js";
 
+/**
+ * Options of `cardinal`.
+ */
 export interface CardinalOptions {
   /** t in the tutorial; 0 (Catmull-Rom) by default. */
   readonly tension?: number;
@@ -20,7 +23,16 @@ function cardinalTangent(s: number) {
   return (i: number, g: Grid): Combo => add(add(new Map(), g.chord(i - 1), s), g.chord(i), s);
 }
 
-/** A cardinal spline through `points` with the given tension; vertex i at t = i. */
+/**
+ * A cardinal spline through `points` with the given tension; vertex i at t = i.
+ * @param options - `tension` (default 0: Catmull-Rom; 1 gives zero tangents) and `ends` (default
+ *   'natural')
+ * @throws {TypeError} when `points` is not an array of points with finite coordinates, all of one
+ *   dimension
+ * @throws {TypeError} when `tension` is not a finite number
+ * @throws {RangeError} when there are too few points for `ends` (2; 3 for 'closed'; 4 for
+ *   'none'), or all points coincide
+ */
 export function cardinal(points: readonly Point[], options: CardinalOptions = {}): PolyCurve {
   const tension = finite(options.tension ?? 0, "tension");
   const s = (1 - tension) / 2;

@@ -8,6 +8,10 @@ import { finite } from "../validate.js";
 import type { PolyCurve } from "../polynomial.js";
 import { add, tangentSpline, type Combo, type Grid, type TangentEnds } from "./tangent-spline.js";
 
+/**
+ * Options of `catmullRom`. `alpha` is the exponent of the knot spacing t_{i+1} − t_i = |p_{i+1} −
+ * p_i|^α: 0 uniform, 0.5 centripetal, 1 chordal; `ends` as for `cardinal` (default 'natural').
+ */
 export interface CatmullRomOptions {
   /** Knot exponent; 0 by default. */
   readonly alpha?: number;
@@ -28,7 +32,16 @@ function catmullRomTangent(i: number, g: Grid): Combo {
   return c;
 }
 
-/** A Catmull-Rom spline through `points`; vertex i at t_i of the α-grid. */
+/**
+ * A Catmull-Rom spline through `points`; vertex i at t_i of the α-grid.
+ * @param options - `alpha` (default 0: uniform; 0.5 centripetal, 1 chordal) and `ends` (default
+ *   'natural')
+ * @throws {TypeError} when `points` is not an array of points with finite coordinates, all of one
+ *   dimension
+ * @throws {TypeError} when `alpha` is not a finite number
+ * @throws {RangeError} when `alpha` is negative, there are too few points for `ends` (2; 3 for
+ *   'closed'; 4 for 'none'), or all points coincide
+ */
 export function catmullRom(points: readonly Point[], options: CatmullRomOptions = {}): PolyCurve {
   const alpha = finite(options.alpha ?? 0, "alpha");
   if (alpha < 0) throw new RangeError(`alpha must be at least 0, got ${alpha}`);

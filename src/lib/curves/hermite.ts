@@ -10,7 +10,10 @@ import { increasing, points as checkPoints } from "../validate.js";
 
 let hermiteBasisCache: number[][] | null = null;
 
-/** The §3.3 Hermite basis matrix, derived once by the constraint engine. */
+/**
+ * The §3.3 Hermite basis matrix, derived once by the constraint engine.
+ * Never throws: the four constraints are fixed and independent.
+ */
 export function hermiteBasis(): number[][] {
   hermiteBasisCache ??= familyBasis(CONSTRAINTS.hermite);
   return hermiteBasisCache.map((r) => r.slice());
@@ -46,6 +49,9 @@ export function hermitePiece(
   };
 }
 
+/**
+ * Options of `hermite`.
+ */
 export interface HermiteOptions {
   /** The parameter of each point, strictly increasing; default 0, 1, 2, … */
   readonly params?: readonly number[];
@@ -54,6 +60,14 @@ export interface HermiteOptions {
 /**
  * A C1 cubic Hermite spline through `points` with the given `tangents` (d/dt at each point).
  * Point i sits at t = params[i]. Inputs for `weights`: the points, then the tangents.
+ * @param points - the points the curve passes through, at least 2
+ * @param tangents - the derivative d/dt at each point, one per point
+ * @param options - `params`: the parameter of each point, strictly increasing (default 0, 1, 2,
+ *   …)
+ * @throws {TypeError} when `points` is not an array of points with finite coordinates, all of one
+ *   dimension (the same for `tangents`)
+ * @throws {RangeError} when there are fewer than 2 points, not one tangent per point, or `params`
+ *   is not strictly increasing
  */
 export function hermite(points: readonly Point[], tangents: readonly Point[], options: HermiteOptions = {}): PolyCurve {
   const pts = checkPoints(points, "points", 2, "a Hermite spline");

@@ -11,6 +11,10 @@ import { perVertex } from "../validate.js";
 import type { PolyCurve } from "../polynomial.js";
 import { add, tangentSpline, type Combo, type Grid, type TangentEnds } from "./tangent-spline.js";
 
+/**
+ * Options of `kochanekBartels`: tension, continuity and bias (each usually in [−1, 1]; 0 by
+ * default), for every point or one per point, and `ends` as for `cardinal`.
+ */
 export interface KochanekBartelsOptions {
   /** One number for every vertex or one per vertex; 0 by default. */
   readonly tension?: number | readonly number[];
@@ -19,7 +23,16 @@ export interface KochanekBartelsOptions {
   readonly ends?: TangentEnds;
 }
 
-/** A TCB spline through `points`; vertex i at t = i. The ends of an open curve ignore their settings. */
+/**
+ * A TCB spline through `points`; vertex i at t = i. The ends of an open curve ignore their settings.
+ * @param options - `tension`, `continuity`, `bias` (each one number or one per point, default 0;
+ *   all 0 is Catmull-Rom) and `ends` (default 'natural')
+ * @throws {TypeError} when `points` is not an array of points with finite coordinates, all of one
+ *   dimension
+ * @throws {TypeError} when a setting is not a finite number or an array of them
+ * @throws {RangeError} when a setting's array is not one entry per point, or there are too few
+ *   points for `ends` (2; 3 for 'closed'; 4 for 'none')
+ */
 export function kochanekBartels(points: readonly Point[], options: KochanekBartelsOptions = {}): PolyCurve {
   const n = Array.isArray(points) ? points.length : 0;
   const T = perVertex(options.tension, "tension", n, 0);

@@ -13,12 +13,18 @@ import { points as checkPoints, vector } from "../validate.js";
 
 let naturalBasisCache: number[][] | null = null;
 
-/** The §5.1 basis matrix, derived once by the constraint engine. */
+/**
+ * The §5.1 basis matrix, derived once by the constraint engine.
+ * Never throws: the four constraints are fixed and independent.
+ */
 export function naturalBasis(): number[][] {
   naturalBasisCache ??= familyBasis(CONSTRAINTS.natural);
   return naturalBasisCache.map((r) => r.slice());
 }
 
+/**
+ * Options of `naturalChain`: the start vectors that, with the points, fix every segment.
+ */
 export interface NaturalChainOptions {
   /** f′(0), d/dt. */
   readonly velocity: Point;
@@ -29,6 +35,13 @@ export interface NaturalChainOptions {
 /**
  * The natural cubic chain through `points`: segment j on t ∈ [j, j+1] runs from points[j] to
  * points[j+1]. Inputs for `weights`: the points, then velocity, then acceleration.
+ * @param options - `velocity` f′(0) and `acceleration` f″(0) at the first point, each with the
+ *   points' dimension
+ * @throws {TypeError} when `points` is not an array of points with finite coordinates, all of one
+ *   dimension
+ * @throws {TypeError} when `velocity` or `acceleration` is missing or not a vector of the points'
+ *   dimension
+ * @throws {RangeError} when there are fewer than 2 points
  */
 export function naturalChain(points: readonly Point[], options: NaturalChainOptions): PolyCurve {
   const pts = checkPoints(points, "points", 2, "a natural cubic chain");

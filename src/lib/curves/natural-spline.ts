@@ -16,8 +16,14 @@ export interface EndDerivative {
   readonly value: Point;
 }
 
+/**
+ * How the natural spline's two free conditions are chosen: see `NaturalSplineOptions.ends`.
+ */
 export type NaturalEnds = "natural" | "not-a-knot" | "closed" | { readonly start: EndDerivative; readonly end: EndDerivative };
 
+/**
+ * Options of `naturalSpline`.
+ */
 export interface NaturalSplineOptions {
   /**
    * 'natural' (f″ = 0 at both ends, the default), 'not-a-knot' (f‴ continuous at the second
@@ -51,6 +57,14 @@ function checkEnd(e: unknown, what: string, dim: number): { derivative: 1 | 2; v
 /**
  * The global C2 interpolating cubic spline through `points`. Inputs for `weights`: the
  * points, then (with given end derivatives) the start and end values.
+ * @param options - `ends` (default 'natural') and `params`, the parameter of each point (default
+ *   0, 1, 2, …)
+ * @throws {TypeError} when `points` is not an array of points with finite coordinates, all of one
+ *   dimension
+ * @throws {RangeError} when there are fewer than 2 points (3 for 'closed'), `ends` is not one of
+ *   its forms, or `params` is not strictly increasing
+ * @throws {TypeError} when a given end derivative is not `{ derivative: 1 | 2, value }` with a
+ *   vector of the points' dimension
  */
 export function naturalSpline(points: readonly Point[], options: NaturalSplineOptions = {}): PolyCurve {
   const ends = options.ends ?? "natural";

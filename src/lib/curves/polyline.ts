@@ -13,6 +13,9 @@ let midpointBasisCache: number[][] | null = null;
 /**
  * Line segments through `points`, segment k from points[k] to points[k+1] on t ∈ [k, k+1]
  * (shared points, §4.2 scheme 1). Basis from f(0), f(1): [[1, 0], [−1, 1]].
+ * @throws {TypeError} when `points` is not an array of points with finite coordinates, all of one
+ *   dimension
+ * @throws {RangeError} when there are fewer than 2 points
  */
 export function polyline(points: readonly Point[]): PolyCurve {
   const pts = checkPoints(points, "points", 2, "a polyline");
@@ -30,6 +33,9 @@ export function polyline(points: readonly Point[]): PolyCurve {
  * midpoint of segment k. Each segment is fixed by f(0) and f(0.5) (basis [[1, 0], [−2, 2]]),
  * and its start is copied from the end of the one before (§4.2 scheme 2, dependency), so
  * moving one midpoint moves every later segment.
+ * @throws {TypeError} when `points` is not an array of points with finite coordinates, all of one
+ *   dimension
+ * @throws {RangeError} when there are fewer than 2 points
  */
 export function midpointChain(points: readonly Point[]): PolyCurve {
   const pts = checkPoints(points, "points", 2, "a midpoint chain");

@@ -18,6 +18,10 @@ import { sharedHermiteBasis } from "./hermite.js";
  * point), 'closed' (the curve wraps around).
  */
 export type TangentEnds = "none" | "natural" | "closed";
+/**
+ * Every `TangentEnds` value, for checks and menus: 'none', 'natural' (the default of the tangent
+ * splines) and 'closed'.
+ */
 export const TANGENT_ENDS: readonly TangentEnds[] = ["none", "natural", "closed"];
 
 /** A vector as a linear combination of points: index → weight. */
