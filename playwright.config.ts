@@ -7,6 +7,8 @@ const executablePath = chromiumPath();
 export default defineConfig({
   testDir: "e2e",
   testMatch: "**/*.spec.ts",
+  // Builds dist/site once for the specs that test the built site.
+  globalSetup: "./e2e/global-setup.ts",
   fullyParallel: false,
   workers: 2,
   retries: 0,

@@ -2,10 +2,10 @@
  * The built site (what `npm run build` deploys) served with
  * `Content-Security-Policy: default-src 'self'`, as course sites set it: the app, the lecture
  * page of embeds and the iframe page run with no violation and no console error, and answer
- * drags. The site is built once for this file and served by scripts/serve-static.mjs.
+ * drags. The site is built once for the run (e2e/global-setup.ts) and served by
+ * scripts/serve-static.mjs.
  */
-import { execFileSync } from "node:child_process";
-import { writeFileSync } from "node:fs";
+import { readdirSync, writeFileSync } from "node:fs";
 import { expect, test, type Page } from "@playwright/test";
 import { STRICT_CSP, serveStatic } from "../scripts/serve-static.mjs";
 import { watchErrors } from "./helpers.js";
@@ -15,10 +15,6 @@ test.describe.configure({ mode: "serial", timeout: 120_000 });
 let server: { url: string; close: () => Promise<void> } | null = null;
 
 test.beforeAll(async () => {
-  test.setTimeout(180_000);
-  for (const args of [["vite", "build", "--logLevel", "warn"], ["vite", "build", "-c", "vite.element.config.ts", "--mode", "site", "--logLevel", "warn"]]) {
-    execFileSync("npx", args, { stdio: "pipe" });
-  }
   server = await serveStatic("dist/site", { csp: STRICT_CSP });
 });
 
@@ -48,7 +44,9 @@ async function dragBy(page: Page, x: number, y: number, dx: number, dy: number):
 }
 
 test("every page of the built site is served with the policy", async ({ request }) => {
-  for (const path of ["", "index.html", "embed.html", "embed-demo.html", "curve-lab.js"]) {
+  const docs = readdirSync("dist/site/docs", { recursive: true, encoding: "utf8" }).filter((f) => f.endsWith(".html")).map((f) => `docs/${f.split("\\").join("/")}`);
+  expect(docs).toContain("docs/index.html");
+  for (const path of ["", "index.html", "embed.html", "embed-demo.html", "curve-lab.js", "docs.css", ...docs]) {
     const res = await request.get(`${server!.url}${path}`);
     expect(res.status()).toBe(200);
     expect(res.headers()["content-security-policy"]).toBe(STRICT_CSP);

@@ -163,8 +163,7 @@ export function renderMarkdown(markdown: string, file: string): RenderedPage {
         const text = inner.replace(/<[^>]*>/g, "").replace(/&amp;/g, "&").replace(/&lt;/g, "<").replace(/&gt;/g, ">").replace(/&quot;/g, '"').replace(/&#39;/g, "'");
         const id = anchor(text);
         headings.push({ depth: level, id, text });
-        if (level === 1) return `<h1 id="${id}">${inner}</h1>\n`;
-        return `<h${level} id="${id}">${inner} <a class="anchor" href="#${id}" aria-label="Link to “${escapeHtml(text)}”">#</a></h${level}>\n`;
+        return `<h${level} id="${id}">${inner}</h${level}>\n`;
       },
       code({ text, lang }) {
         const language = (lang ?? "").split(/\s+/)[0] ?? "";

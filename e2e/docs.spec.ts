@@ -1,0 +1,174 @@
+/**
+ * The documentation pages of the built site (dist/site/docs, built once by
+ * e2e/global-setup.ts), served with `Content-Security-Policy: default-src 'self'`: every page
+ * loads without a console error or a policy violation, every `<curve-lab>` figure starts and
+ * draws, every link and anchor inside the site resolves, axe finds no violation in the light
+ * and the dark scheme, printing hides the navigation and the live figures, and without
+ * JavaScript the figures' text is there to read.
+ */
+import { existsSync, readFileSync, readdirSync } from "node:fs";
+import { join, posix } from "node:path";
+import AxeBuilder from "@axe-core/playwright";
+import { expect, test, type Locator, type Page } from "@playwright/test";
+import { STRICT_CSP, serveStatic } from "../scripts/serve-static.mjs";
+import { watchErrors } from "./helpers.js";
+
+const SITE = "dist/site";
+// The pages the build writes: one per docs/**/*.md, and the API reference (listed from the
+// sources, since the tests are collected before the build).
+const pages = [
+  ...readdirSync("docs", { recursive: true, encoding: "utf8" })
+    .filter((f) => f.endsWith(".md"))
+    .map((f) => `docs/${f.split("\\").join("/").replace(/\.md$/, ".html")}`),
+  "docs/api.html",
+].sort();
+
+let server: { url: string; close: () => Promise<void> } | null = null;
+test.beforeAll(async () => {
+  server = await serveStatic(SITE, { csp: STRICT_CSP });
+});
+test.afterAll(async () => {
+  await server?.close();
+});
+
+async function watchViolations(page: Page): Promise<() => Promise<string[]>> {
+  await page.addInitScript(() => {
+    const w = window as unknown as { __violations: string[] };
+    w.__violations = [];
+    document.addEventListener("securitypolicyviolation", (e) => w.__violations.push(`${e.violatedDirective} ${e.blockedURI}`));
+  });
+  return () => page.evaluate(() => (window as unknown as { __violations: string[] }).__violations);
+}
+
+/** How many pixels of an embed's main canvas differ from its top-left corner (as e2e/embed.spec.ts). */
+async function inked(el: Locator): Promise<number> {
+  return el.locator(".cl-view-main canvas").evaluate((c) => {
+    const cv = c as HTMLCanvasElement;
+    const d = cv.getContext("2d")!.getImageData(0, 0, cv.width, cv.height).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 16) if (Math.abs(d[i]! - d[0]!) + Math.abs(d[i + 1]! - d[1]!) + Math.abs(d[i + 2]! - d[2]!) > 60) n++;
+    return n;
+  });
+}
+
+/** Starts every figure of the page (they start when scrolled into view) and waits for its drawing. */
+async function startFigures(page: Page): Promise<number> {
+  const labs = page.locator("curve-lab");
+  const n = await labs.count();
+  for (let i = 0; i < n; i++) {
+    const el = labs.nth(i);
+    await el.scrollIntoViewIfNeeded();
+    await expect(el.locator(".cl-app")).toHaveAttribute("data-ready", "true");
+    await expect.poll(() => inked(el), { message: `figure ${i + 1} draws` }).toBeGreaterThan(200);
+  }
+  return n;
+}
+
+test("the build wrote the documentation", () => {
+  for (const p of pages) expect(existsSync(join(SITE, p)), p).toBe(true);
+  expect(pages).toEqual(expect.arrayContaining(["docs/index.html", "docs/api.html", "docs/library.html", "docs/embedding.html", "docs/state-format.html", "docs/performance.html"]));
+});
+
+test("every link and anchor of the documentation resolves inside the site", () => {
+  const nav = JSON.parse(readFileSync("docs/nav.json", "utf8")) as { groups: { pages: string[] }[] };
+  // Pages the navigation promises but docs/ does not have yet are reported by tests/docs/nav.test.ts.
+  const pending = new Set(nav.groups.flatMap((g) => g.pages).filter((p) => p !== "api.md" && !existsSync(join("docs", p))).map((p) => `docs/${p.replace(/\.md$/, ".html")}`));
+  const ids = new Map<string, Set<string>>();
+  const idsOf = (file: string) => {
+    let s = ids.get(file);
+    if (!s) ids.set(file, (s = new Set([...readFileSync(join(SITE, file), "utf8").matchAll(/\bid="([^"]+)"/g)].map((m) => m[1]!))));
+    return s;
+  };
+  const broken: string[] = [];
+  const skipped: string[] = [];
+  let checked = 0;
+  for (const page of pages) {
+    const html = readFileSync(join(SITE, page), "utf8");
+    for (const m of html.matchAll(/\b(?:href|src)="([^"]*)"/g)) {
+      const raw = m[1]!.replace(/&amp;/g, "&");
+      if (/^[a-z][a-z0-9+.-]*:/i.test(raw) || raw.startsWith("//")) continue; // another site
+      const [pathPart, hash = ""] = raw.split("#") as [string, string?];
+      const target = pathPart === "" ? page : posix.normalize(posix.join(posix.dirname(page), pathPart.split("?")[0]!));
+      checked++;
+      if (target.startsWith("..")) {
+        broken.push(`${page}: ${raw} (outside the site)`);
+        continue;
+      }
+      const file = existsSync(join(SITE, target)) && !target.endsWith("/") ? target : `${target.replace(/\/?$/, "/")}index.html`;
+      if (!existsSync(join(SITE, file))) {
+        (pending.has(target) ? skipped : broken).push(`${page}: ${raw}`);
+        continue;
+      }
+      if (hash && file.endsWith(".html") && !idsOf(file).has(decodeURIComponent(hash))) broken.push(`${page}: ${raw} (no id "${hash}")`);
+    }
+  }
+  if (skipped.length) test.info().annotations.push({ type: "pending pages", description: skipped.join("\n") });
+  expect(checked).toBeGreaterThan(100);
+  expect(broken).toEqual([]);
+});
+
+for (const path of pages) {
+  test(`${path}: loads under the policy without errors, and its figures draw`, async ({ page }) => {
+    const errors = watchErrors(page);
+    const violations = await watchViolations(page);
+    await page.goto(`${server!.url}${path}`);
+    await expect(page.locator("main h1")).toHaveCount(1);
+    const inNav = (JSON.parse(readFileSync("docs/nav.json", "utf8")) as { groups: { pages: string[] }[] }).groups.some((g) => g.pages.includes(path.slice(5).replace(/\.html$/, ".md")));
+    await expect(page.locator("nav.docs-nav a[aria-current=page]")).toHaveCount(inNav ? 1 : 0);
+    const n = await startFigures(page);
+    expect(n > 0).toBe(/<curve-lab\b/.test(readFileSync(join(SITE, path), "utf8")));
+    expect(await violations()).toEqual([]);
+    expect(errors).toEqual([]);
+  });
+
+  test(`${path}: no accessibility violations, light and dark`, async ({ browser }) => {
+    for (const colorScheme of ["light", "dark"] as const) {
+      const context = await browser.newContext({ colorScheme });
+      const page = await context.newPage();
+      await page.goto(`${server!.url}${path}`);
+      await startFigures(page);
+      const result = await new AxeBuilder({ page }).analyze();
+      const found = result.violations.map((v) => `${colorScheme}: ${v.id} (${v.impact}): ${v.nodes.map((n) => n.target.join(" ")).slice(0, 5).join(", ")}`);
+      expect(found).toEqual([]);
+      await context.close();
+    }
+  });
+}
+
+test("printing shows the page alone: no navigation, no live figures, their captions and links instead", async ({ page }) => {
+  await page.emulateMedia({ media: "print" });
+  await page.goto(`${server!.url}docs/index.html`);
+  await expect(page.locator("nav.docs-nav")).toBeHidden();
+  await expect(page.locator("header.site")).toBeHidden();
+  await expect(page.locator("main h1")).toBeVisible();
+  await expect(page.locator("curve-lab").first()).toBeHidden();
+  await expect(page.locator("figure.lab-figure figcaption").first()).toBeVisible();
+  await expect(page.locator("figure.lab-figure figcaption a").first()).toHaveAttribute("href", "../index.html");
+  // Links are printed with their targets.
+  const after = await page.locator("main a[href$='.html']").first().evaluate((a) => getComputedStyle(a, "::after").content);
+  expect(after).toContain(".html");
+  await page.emulateMedia({ media: "screen" });
+  await expect(page.locator("nav.docs-nav")).toBeVisible();
+  await expect(page.locator("figure.lab-figure figcaption").first()).toBeHidden();
+});
+
+test("without JavaScript the pages read, and a figure shows its own text", async ({ browser }) => {
+  const context = await browser.newContext({ javaScriptEnabled: false });
+  const page = await context.newPage();
+  await page.goto(`${server!.url}docs/index.html`);
+  await expect(page.locator("curve-lab").first()).toContainText("B-spline");
+  await expect(page.locator("curve-lab").first()).toBeVisible();
+  await page.goto(`${server!.url}docs/api.html`);
+  await expect(page.getByRole("heading", { name: "hermite", exact: true })).toBeVisible();
+  await context.close();
+});
+
+test("the dev server renders the same pages on request", async ({ page, baseURL }) => {
+  const errors = watchErrors(page);
+  await page.goto(`${baseURL}/docs/index.html`);
+  await expect(page.locator("main h1")).toHaveText("curvelab documentation");
+  await startFigures(page);
+  const res = await page.request.get(`${baseURL}/docs/api.html`);
+  expect(await res.text()).toContain("<h3 id=\"hermite\">");
+  expect(errors).toEqual([]);
+});
