@@ -5,7 +5,6 @@ export function slug(text: string): string {
   return text
     .toLowerCase()
     .trim()
-    .replace(/<[^>]*>/g, "")
     .replace(/[^\p{L}\p{N}\s_-]/gu, "")
     .replace(/\s/g, "-");
 }

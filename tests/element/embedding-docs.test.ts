@@ -1,6 +1,6 @@
 import { readFileSync } from "node:fs";
 import { describe, expect, it } from "vitest";
-import { CHANGE_DELAY_MS, CURVE_LAB_ATTRIBUTES, DEFAULT_HEIGHT, SETTINGS_PANEL } from "../../src/element/curve-lab.js";
+import { CHANGE_DELAY_MS, CURVE_LAB_ATTRIBUTES, CurveLabElement, DEFAULT_HEIGHT, SETTINGS_PANEL, parsePanels, resolveScene, safeAppUrl } from "../../src/element/curve-lab.js";
 import { PANELS } from "../../src/state/index.js";
 import { SYNC_DELAY_MS } from "../../src/ui/app.js";
 import { AUTOSAVE_KEY, PREVIOUS_KEY } from "../../src/ui/autosave.js";
@@ -32,6 +32,37 @@ describe("docs/embedding.md says what the code does", () => {
     expect(doc).toContain(`at most ${MAX_SCENE_FILE / 1024 / 1024} MB`);
     expect(doc).toContain(`key \`${AUTOSAVE_KEY}\``);
     expect(doc).toContain(`key \`${PREVIOUS_KEY}\``);
+  });
+  it("lists the attributes the element observes, in its order", () => {
+    expect(table("attribute").map((r) => r[0]!.replace(/`/g, ""))).toEqual([...CurveLabElement.observedAttributes]);
+  });
+  it("gives each attribute's default as the code has it", () => {
+    const row = (name: string) => table("attribute").find((r) => r[0] === `\`${name}\``)!;
+    // No state and no preset: the default scene, framed.
+    expect(resolveScene(null, null)).toEqual({ ok: true, scene: null, warnings: [], fit: true });
+    expect(row("preset")[2]).toBe("the default scene");
+    expect(row("state")[2]).toBe("—");
+    // No panels attribute: every panel; an empty one: the canvas alone.
+    expect(parsePanels(null)).toBeNull();
+    expect(row("panels")[2]).toMatch(/^every panel/);
+    expect(parsePanels("")).toEqual({ panels: [], settings: false });
+    expect(row("panels")[1]).toContain("empty for the canvas alone");
+    expect(row("theme")[2]).toBe("`auto`");
+    expect(row("readonly")[2]).toBe("absent");
+    expect(row("fit")[2]).toMatch(/^absent; presets are always framed/);
+    expect(resolveScene(null, "fig6-tensions", () => ({ scene: () => ({}) }) as never)).toMatchObject({ ok: true, fit: true });
+    // app-url: http(s) only; anything else hides the link.
+    expect(row("app-url")[1]).toContain("http or https only");
+    expect(safeAppUrl("javascript:alert(1)", "https://example.edu/")).toBeNull();
+    expect(safeAppUrl("./app/", "https://example.edu/week5/")).toBe("https://example.edu/week5/app/");
+    expect(CurveLabElement.appUrl).toBeNull();
+    expect(row("app-url")[2]).toBe("the app beside `curve-lab.js`");
+  });
+  it("lists the iframe page's query options as embed-page.ts reads them", () => {
+    const page = readFileSync(new URL("../../src/element/embed-page.ts", import.meta.url), "utf8");
+    const names = JSON.parse(/for \(const name of (\[[^\]]*\])\)/.exec(page)![1]!) as string[];
+    const row = table("address").find((r) => r[0] === "`embed.html?<options>#<state>`")!;
+    for (const n of names) expect(row[1]).toContain(`\`${n}`);
   });
   it("names every panel token", () => {
     const panels = table("attribute").find((r) => r[0] === "`panels`")!;
