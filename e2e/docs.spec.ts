@@ -122,6 +122,8 @@ for (const path of pages) {
   });
 
   test(`${path}: no accessibility violations, light and dark`, async ({ browser }) => {
+    // axe over a long page (the API reference) takes a while on a shared machine.
+    test.setTimeout(240_000);
     for (const colorScheme of ["light", "dark"] as const) {
       const context = await browser.newContext({ colorScheme });
       const page = await context.newPage();

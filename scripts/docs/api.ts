@@ -193,6 +193,8 @@ const KIND: Record<string, ApiKind> = {
 };
 
 const squash = (s: string) => s.replace(/\s+/g, " ").trim();
+/** A tag's text on one line (TSDoc continuation lines are indented). */
+const oneLine = (s: string) => s.replace(/\s*\n\s*/g, " ");
 
 /** A declaration's signature, without bodies (and long initial values cut short). */
 function signatureOf(text: string, decl: Node, name: string): string {
@@ -201,8 +203,13 @@ function signatureOf(text: string, decl: Node, name: string): string {
       return squash(text.slice(decl.start, decl.body.start));
     case "TSDeclareFunction":
       return squash(text.slice(decl.start, decl.end)).replace(/;$/, "");
-    case "ClassDeclaration":
-      return squash(text.slice(decl.start, decl.body.start));
+    case "ClassDeclaration": {
+      // A base chosen at run time (`const Base = (… HTMLElement) as typeof HTMLElement`) is shown as its type.
+      const head = squash(text.slice(decl.start, decl.body.start));
+      const sup = decl.superClass?.type === "Identifier" ? (decl.superClass.name as string) : null;
+      const as = sup ? new RegExp(`const ${sup} = [^;]* as typeof (\\w+);`).exec(text)?.[1] : undefined;
+      return as ? head.replace(new RegExp(`extends ${sup}\\b`), `extends ${as}`) : head;
+    }
     case "VariableDeclaration": {
       const d = decl.declarations.find((x: Node) => x.id?.name === name) as Node;
       const head = `${decl.kind} ${text.slice(d.id.start, d.id.end)}`;
@@ -350,16 +357,16 @@ function docMarkdown(doc: ApiDoc | null, out: string[]): void {
   if (doc.description) out.push(doc.description, "");
   if (doc.params.length) {
     out.push("**Parameters**", "");
-    for (const p of doc.params) out.push(`- \`${p.name}\`${p.text ? ` — ${p.text.replace(/\n/g, " ")}` : ""}`);
+    for (const p of doc.params) out.push(`- \`${p.name}\`${p.text ? ` — ${oneLine(p.text)}` : ""}`);
     out.push("");
   }
-  if (doc.returns) out.push(`**Returns** ${doc.returns.replace(/\n/g, " ")}`, "");
+  if (doc.returns) out.push(`**Returns** ${oneLine(doc.returns)}`, "");
   if (doc.throws.length) {
     out.push("**Throws**", "");
-    for (const t of doc.throws) out.push(`- ${t.replace(/\n/g, " ").replace(/^\{([^}]*)\}\s*/, "`$1` ")}`);
+    for (const t of doc.throws) out.push(`- ${oneLine(t).replace(/^\{([^}]*)\}\s*/, "`$1` ")}`);
     out.push("");
   }
-  for (const t of doc.tags) out.push(`**@${t.tag}** ${t.text.replace(/\n/g, " ")}`, "");
+  for (const t of doc.tags) out.push(`**@${t.tag}** ${oneLine(t.text)}`, "");
   for (const e of doc.examples) out.push(/```/.test(e) ? e : `\`\`\`ts\n${e}\n\`\`\``, "");
 }
 
@@ -368,7 +375,7 @@ export function apiMarkdown(entries: readonly ApiEntry[]): string {
   const out: string[] = [
     "# API reference",
     "",
-    "Every export of the package's three entry points, with its signature and what its documentation comment says. The page is generated from the sources when the site is built, so it always describes the code it ships with. Points are arrays of numbers of any dimension; parameters `t` are in the curve's own domain (`curve.domain`, segment i from i to i + 1 unless knots say otherwise); lengths are in the units of the control points.",
+    "Every export of the package's three entry points, with its signature and what its documentation comment says. The page is generated from the sources when the site is built, so it always describes the code it ships with. Points are arrays of numbers of any dimension; parameters `t` are in the curve's own domain (`curve.domain`: segment i runs from i to i + 1 unless knots, `params` or Catmull-Rom's α spacing say otherwise); lengths are in the units of the control points.",
     "",
     "| entry point | what | exports |",
     "|---|---|---|",
@@ -395,7 +402,7 @@ export function apiMarkdown(entries: readonly ApiEntry[]): string {
         for (const m of e.members) {
           const d = m.doc;
           const text = d ? [d.description, ...d.params.map((p) => `\`${p.name}\`: ${p.text}`), d.returns ? `Returns ${d.returns}` : "", ...d.throws.map((t) => `Throws ${t}`)].filter(Boolean).join(" ") : "";
-          out.push(`- \`${m.signature}\`${text ? ` — ${text.replace(/\n/g, " ")}` : ""}`);
+          out.push(`- \`${m.signature}\`${text ? ` — ${oneLine(text)}` : ""}`);
         }
         out.push("");
       }
