@@ -11,6 +11,7 @@ import { join, posix } from "node:path";
 import AxeBuilder from "@axe-core/playwright";
 import { expect, test, type Locator, type Page } from "@playwright/test";
 import { STRICT_CSP, serveStatic } from "../scripts/serve-static.mjs";
+import { decodeState } from "../src/state/codec.js";
 import { watchErrors } from "./helpers.js";
 
 const SITE = "dist/site";
@@ -99,7 +100,10 @@ test("every link and anchor of the documentation resolves inside the site", () =
         (pending.has(target) ? skipped : broken).push(`${page}: ${raw}`);
         continue;
       }
-      if (hash && file.endsWith(".html") && !idsOf(file).has(decodeURIComponent(hash))) broken.push(`${page}: ${raw} (no id "${hash}")`);
+      // On the app and the iframe page the hash is a scene: it has to decode.
+      if (hash && (file === "index.html" || file === "embed.html")) {
+        if (!decodeState(decodeURIComponent(hash)).ok) broken.push(`${page}: ${raw} (not a scene)`);
+      } else if (hash && file.endsWith(".html") && !idsOf(file).has(decodeURIComponent(hash))) broken.push(`${page}: ${raw} (no id "${hash}")`);
     }
   }
   if (skipped.length) test.info().annotations.push({ type: "pending pages", description: skipped.join("\n") });
@@ -145,7 +149,7 @@ test("printing shows the page alone: no navigation, no live figures, their capti
   await expect(page.locator("main h1")).toBeVisible();
   await expect(page.locator("curve-lab").first()).toBeHidden();
   await expect(page.locator("figure.lab-figure figcaption").first()).toBeVisible();
-  await expect(page.locator("figure.lab-figure figcaption a").first()).toHaveAttribute("href", "../index.html");
+  await expect(page.locator("figure.lab-figure figcaption a").first()).toHaveAttribute("href", /^\.\.\/index\.html#1\./);
   // Links are printed with their targets.
   const after = await page.locator("main a[href$='.html']").first().evaluate((a) => getComputedStyle(a, "::after").content);
   expect(after).toContain(".html");

@@ -15,6 +15,7 @@ import { existsSync, readFileSync, readdirSync } from "node:fs";
 import { dirname, join, posix, relative, sep } from "node:path";
 import { pathToFileURL } from "node:url";
 import { Marked, type Tokens } from "marked";
+import { encodeState } from "../../src/state/codec.js";
 import { findPreset } from "../../src/state/presets.js";
 import { apiMarkdown, extractApi } from "./api.js";
 import { slug, slugger } from "./slug.js";
@@ -136,12 +137,14 @@ function figures(html: string, appHref: string): string {
     const text = own || escapeHtml(figureText(attrs));
     const state = /\bstate="([^"]*)"/.exec(attrs)?.[1];
     const preset = /\bpreset="([^"]*)"/.exec(attrs)?.[1];
-    const link = state ? `${appHref}#${state}` : preset ? `${appHref}` : appHref;
+    // The caption links to the same scene in the app: the state, or the preset's scene encoded.
+    const p = !state && preset ? findPreset(preset) : undefined;
+    const link = state ? `${appHref}#${state}` : p ? `${appHref}#${encodeState(p.scene())}` : appHref;
     const body = own ? inner.trim() : `<p>${text}</p>`;
     return (
       `<figure class="lab-figure"><curve-lab${attrs}>${body}</curve-lab>` +
       `<figcaption class="print-only">Interactive figure: ${own ? own : text}${preset && !state ? ` (tutorial scene “${escapeHtml(preset)}” in the curve lab)` : ""}. ` +
-      `<a href="${escapeHtml(link)}">Open the curve lab</a></figcaption></figure>`
+      `<a href="${escapeHtml(link)}">Open it in the curve lab</a></figcaption></figure>`
     );
   });
 }

@@ -3,6 +3,7 @@
  * layout's relative paths, and pages that need no inline script or style.
  */
 import { describe, expect, it } from "vitest";
+import { decodeState } from "../../src/state/index.js";
 import { buildDocs, pageHtml, readNav, renderMarkdown, rewriteHref, slug, sourceFiles } from "../../scripts/docs/render.js";
 
 const root = process.cwd();
@@ -29,7 +30,10 @@ describe("the docs renderer", () => {
     expect(page.embeds).toBe(true);
     expect(page.html).toMatch(/<figure class="lab-figure"><curve-lab preset="fig4-hermite" panels="blending,matrix" height="420"><p>Figure 4[^<]*\(§[^)]*\)<\/p><\/curve-lab>/);
     expect(page.html).toContain('<figcaption class="print-only">Interactive figure: Figure 4');
-    expect(page.html).toContain('<a href="../../index.html">Open the curve lab</a>');
+    // The caption links to the preset's scene in the app.
+    const href = /<figcaption[^]*?<a href="([^"]*)">Open it in the curve lab<\/a>/.exec(page.html)![1]!;
+    expect(href).toMatch(/^\.\.\/\.\.\/index\.html#1\./);
+    expect(decodeState(href.split("#")[1]!)).toMatchObject({ ok: true, scene: { preset: "fig4-hermite" } });
     expect(page.html).toContain('href="../library.html"');
     expect(page.html).not.toMatch(/<p>\s*<figure/);
   });
