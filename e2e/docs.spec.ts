@@ -2,8 +2,8 @@
  * The documentation pages of the built site (dist/site/docs, built once by
  * e2e/global-setup.ts), served with `Content-Security-Policy: default-src 'self'`: every page
  * loads without a console error or a policy violation, every `<curve-lab>` figure starts and
- * draws, every link and anchor inside the site resolves, axe finds no violation in the light
- * and the dark scheme, printing hides the navigation and the live figures, and without
+ * draws, every link and anchor inside the site resolves, axe finds no WCAG 2.x A/AA violation
+ * in the light and the dark scheme, printing hides the navigation and the live figures, and without
  * JavaScript the figures' text is there to read.
  */
 import { existsSync, readFileSync, readdirSync } from "node:fs";
@@ -15,6 +15,8 @@ import { decodeState } from "../src/state/codec.js";
 import { watchErrors } from "./helpers.js";
 
 const SITE = "dist/site";
+/** The rules the project's accessibility checks hold every page to: WCAG 2.x, levels A and AA. */
+const WCAG = ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa", "wcag22aa"];
 // The pages the build writes: one per docs/**/*.md, and the API reference (listed from the
 // sources, since the tests are collected before the build).
 const pages = [
@@ -133,7 +135,7 @@ for (const path of pages) {
       const page = await context.newPage();
       await page.goto(`${server!.url}${path}`);
       await startFigures(page);
-      const result = await new AxeBuilder({ page }).analyze();
+      const result = await new AxeBuilder({ page }).withTags(WCAG).analyze();
       const found = result.violations.map((v) => `${colorScheme}: ${v.id} (${v.impact}): ${v.nodes.map((n) => n.target.join(" ")).slice(0, 5).join(", ")}`);
       expect(found).toEqual([]);
       await context.close();

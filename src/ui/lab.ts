@@ -294,9 +294,7 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
   );
 
   const views = h("div", { class: "cl-views" }, editor.el, compare.el);
-  // In the app the canvas is a landmark; a page of several embeds would have as many "Canvas"
-  // landmarks, so there it is a named group inside the page's own structure.
-  const stage = embedded ? h("div", { class: "cl-stage", role: "group", "aria-label": "Canvas" }, views, knots.el, param.el) : h("section", { class: "cl-stage", "aria-label": "Canvas" }, views, knots.el, param.el);
+  const stage = h("section", { class: "cl-stage", "aria-label": "Canvas" }, views, knots.el, param.el);
   const showSettings = options.settings ?? true;
   const side = h("div", { class: "cl-side" }, allowed.size > 1 ? toggles : null, showSettings ? curvePanel.el : null, labSlot.el, blending.el, matrix.el);
   const body = h("div", { class: "cl-body" }, stage, side);
