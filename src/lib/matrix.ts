@@ -8,6 +8,10 @@ import { bounded, integer, points } from "./validate.js";
 /** Checks a matrix argument: rows of one length, every entry finite (copies). */
 const rowsOf = (a: unknown, what: string) => points(a, what, 0, what);
 
+/**
+ * The n × n identity matrix.
+ * @param n - its size
+ */
 export function identity(n: number): number[][] {
   integer(n, "n", 0, 4096);
   const m: number[][] = [];
@@ -19,7 +23,10 @@ export function identity(n: number): number[][] {
   return m;
 }
 
-/** A · B. */
+/**
+ * A · B.
+ * @throws {RangeError} when a's rows are not as long as b is tall
+ */
 export function multiply(a: Matrix, b: Matrix): number[][] {
   return bounded(product(rowsOf(a, "a"), rowsOf(b, "b")), "multiply(a, b)");
 }
@@ -45,6 +52,9 @@ export function product(a: Matrix, b: Matrix): number[][] {
   return out;
 }
 
+/**
+ * Aᵀ: rows become columns. A new matrix; `a` is not changed.
+ */
 export function transpose(a: Matrix): number[][] {
   rowsOf(a, "a");
   const rows = a.length;
@@ -110,7 +120,10 @@ export function solve(a: Matrix, b: Matrix): number[][] | null {
   return w.map((row) => row.slice(n));
 }
 
-/** A⁻¹, or null when A is singular. */
+/**
+ * A⁻¹, or null when A is singular.
+ * @throws {RangeError} when A is not square
+ */
 export function inverse(a: Matrix): number[][] | null {
   const b = solve(rowsOf(a, "a"), identity(a.length));
   return b && bounded(b, "inverse(a)");
