@@ -11,6 +11,7 @@ import { add, tangentSpline, type Combo, type Grid, type TangentEnds } from "./t
 export interface CatmullRomOptions {
   /** Knot exponent; 0 by default. */
   readonly alpha?: number;
+  /** 'natural' by default; 'none' is the tutorial's construction, 'closed' a loop. */
   readonly ends?: TangentEnds;
 }
 

@@ -12,10 +12,13 @@ import type { PolyCurve } from "../polynomial.js";
 import { add, tangentSpline, type Combo, type Grid, type TangentEnds } from "./tangent-spline.js";
 
 export interface KochanekBartelsOptions {
-  /** One number for every vertex or one per vertex; 0 by default. */
+  /** T: one number for every vertex or one per vertex; 0 by default. */
   readonly tension?: number | readonly number[];
+  /** C: 0 (the default) keeps the tangent continuous; otherwise the two sides of the vertex differ. */
   readonly continuity?: number | readonly number[];
+  /** B: 0 by default; positive leans the tangent toward the incoming chord, negative toward the outgoing one. */
   readonly bias?: number | readonly number[];
+  /** 'natural' by default; 'none' is the tutorial's construction, 'closed' a loop. */
   readonly ends?: TangentEnds;
 }
 
