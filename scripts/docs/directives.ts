@@ -700,7 +700,7 @@ function convert(a: Args): string {
   const t = from === "cardinal" || to === "cardinal" ? `, { tension: ${tension} }` : "";
   return table({
     id: `convert-${from}-${to}`,
-    caption: `${from} → ${to}${f > 1 ? `: 1/${f} ×` : ":"} each row is one ${to} control as a blend of the ${from} controls (<code>convertSegment(controls, "${from}", "${to}"${esc(t)})</code>, which is B<sub>${to}</sub>⁻¹ B<sub>${from}</sub>)`,
+    caption: `${from} → ${to}${f > 1 ? ` (1/${f} × the integers below)` : ""}: row i is the i-th ${to} control as a blend of the ${from} controls (<code>convertSegment(controls, "${from}", "${to}"${esc(t)})</code>, which is B<sub>${to}</sub>⁻¹ B<sub>${from}</sub>)`,
     rows: FORM_NAMES[to].map((x) => `${to} ${x}`),
     cols: FORM_NAMES[from].map((x) => `${from} ${x}`),
     cells: M.map((r) => r.map((x) => num(x * f))),
@@ -860,7 +860,19 @@ function figure(raw: string): string {
   const curves = spec.curves;
   if (!Array.isArray(curves) || curves.length === 0) throw new ArgError("figure needs curves: [{ family, points, … }]");
   const states: CurveState[] = curves.map((c, i) => {
-    const { family, points, ...settings } = c as { family: Family; points: [number, number][] } & Partial<CurveState>;
+    const { family, convertFrom, ...rest } = c as { family: Family; points?: [number, number][]; convertFrom?: unknown } & Partial<CurveState>;
+    let { points, ...settings } = rest;
+    if (convertFrom !== undefined) {
+      // A Bézier curve whose points are another cubic form's segment, converted by the library.
+      const cf = convertFrom as { form: CubicForm; points: number[][]; tension?: number };
+      if (family !== "bezier") throw new ArgError(`figure curve ${i}: convertFrom makes the points of a "bezier" curve, not of ${JSON.stringify(family)}`);
+      try {
+        points = convertSegment(cf.points, cf.form, "bezier", { tension: cf.tension ?? 0 }).map((p) => [p[0]!, p[1]!] as [number, number]);
+      } catch (e) {
+        throw new ArgError(`figure curve ${i}: convertFrom: ${(e as Error).message}`);
+      }
+    }
+    if (!Array.isArray(points)) throw new ArgError(`figure curve ${i} needs points (or convertFrom)`);
     const s = makeCurveState(family, points, settings);
     const b = build(s);
     if (!b.ok) throw new ArgError(`figure curve ${i} (${family}) does not build: ${b.error}`);

@@ -166,7 +166,7 @@ describe("other directives", () => {
   it("convert: B-spline to Bézier is (1/6)[[1,4,1,0],[0,4,2,0],[0,2,4,0],[0,1,4,1]]", () => {
     const html = expandDirectives("<!-- convert: bspline bezier -->", "conversion.md");
     expect(matrix(html, "convert-bspline-bezier")).toEqual(printed([[1, 4, 1, 0], [0, 4, 2, 0], [0, 2, 4, 0], [0, 1, 4, 1]]));
-    expect(html).toContain("1/6 ×");
+    expect(html).toContain("bspline → bezier (1/6 × the integers below)");
   });
 
   it("influence: a cardinal segment depends on four points, a natural spline's on all", () => {
@@ -257,5 +257,24 @@ describe("expandDirectives", () => {
 
   it("knows the directives the pages use", () => {
     expect(DIRECTIVE_NAMES).toEqual(expect.arrayContaining(["derive", "blending", "figure", "influence", "continuity", "convert", "knots", "bspline-basis", "arclength", "options"]));
+  });
+});
+
+describe("figure: convertFrom", () => {
+  it("a Bézier curve made from a B-spline segment's points is the same curve", async () => {
+    const { bspline, bezier } = await import("../../src/lib/index.js");
+    const P = [[0, 0], [1, 3], [4, 3], [5, 0]];
+    const html = expandDirectives(`<!-- figure: {"curves":[{"family":"bezier","convertFrom":{"form":"bspline","points":${JSON.stringify(P)}}}]} -->`, "conversion.md");
+    const state = /state="([^"]+)"/.exec(html)![1]!;
+    const r = decodeState(state);
+    if (!r.ok) throw new Error(r.error);
+    const b = bezier(r.scene.curves[0]!.points);
+    const s = bspline(P, { order: 4, knots: [0, 1, 2, 3, 4, 5, 6, 7] });
+    for (const u of [0, 0.3, 1]) {
+      const [x, y] = b.point(u), [X, Y] = s.point(3 + u);
+      // The state keeps 1/100 of a unit.
+      expect(Math.abs(x! - X!) + Math.abs(y! - Y!)).toBeLessThan(0.02);
+    }
+    expect(() => expandDirectives(`<!-- figure: {"curves":[{"family":"cardinal","convertFrom":{"form":"bspline","points":${JSON.stringify(P)}}}]} -->`, "x.md")).toThrow(/convertFrom makes the points of a "bezier" curve/);
   });
 });
