@@ -860,8 +860,22 @@ function figure(raw: string): string {
   const curves = spec.curves;
   if (!Array.isArray(curves) || curves.length === 0) throw new ArgError("figure needs curves: [{ family, points, … }]");
   const states: CurveState[] = curves.map((c, i) => {
-    const { family, convertFrom, ...rest } = c as { family: Family; points?: [number, number][]; convertFrom?: unknown } & Partial<CurveState>;
+    const { family, convertFrom, basisFrom, ...rest } = c as { family: Family; points?: [number, number][]; convertFrom?: unknown; basisFrom?: unknown } & Partial<CurveState>;
     let { points, ...settings } = rest;
+    if (basisFrom !== undefined) {
+      // A constraint-lab segment whose matrix is a family's derived B (optionally with its rows
+      // reversed): Taylor rows f⁽ᵏ⁾(0) with the mix k!·B[k], so that C⁻¹ · mix = B.
+      if (family !== "constraints") throw new ArgError(`figure curve ${i}: basisFrom is for "constraints" curves`);
+      const bf = basisFrom as { family?: string; args?: Record<string, unknown>; reverseRows?: boolean };
+      if (typeof bf !== "object" || bf === null || typeof bf.family !== "string") throw new ArgError(`figure curve ${i}: basisFrom needs { family, args?, reverseRows? }`);
+      let B = derivation({ positional: [bf.family], named: new Map(Object.entries(bf.args ?? {})) }, "figure basisFrom").B;
+      if (bf.reverseRows) B = reverseRows(B);
+      let fact = 1;
+      settings.constraints = B.map((row, k) => {
+        if (k > 0) fact *= k;
+        return { u: 0, derivative: k, mix: row.map((x) => x * fact) };
+      });
+    }
     if (convertFrom !== undefined) {
       // A Bézier curve whose points are another cubic form's segment, converted by the library.
       const cf = convertFrom as { form: CubicForm; points: number[][]; tension?: number };

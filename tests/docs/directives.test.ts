@@ -278,3 +278,26 @@ describe("figure: convertFrom", () => {
     expect(() => expandDirectives(`<!-- figure: {"curves":[{"family":"cardinal","convertFrom":{"form":"bspline","points":${JSON.stringify(P)}}}]} -->`, "x.md")).toThrow(/convertFrom makes the points of a "bezier" curve/);
   });
 });
+
+describe("figure: basisFrom", () => {
+  it("a constraint-lab segment with a family's matrix, or with its rows reversed", async () => {
+    const { constraintCurve } = await import("../../src/state/build.js");
+    const { bspline, blending, reverseRows, spanBasis } = await import("../../src/lib/index.js");
+    const P = [[1, 1], [3, 5], [7, 5], [9, 1]];
+    const fig = (reverse: boolean) =>
+      expandDirectives(`<!-- figure: {"curves":[{"family":"constraints","points":${JSON.stringify(P)},"basisFrom":{"family":"bspline","reverseRows":${reverse}}}]} -->`, "errata.md");
+    const curveOf = (html: string) => {
+      const r = decodeState(/state="([^"]+)"/.exec(html)![1]!);
+      if (!r.ok) throw new Error(r.error);
+      return constraintCurve(r.scene.curves[0]!);
+    };
+    const right = curveOf(fig(false)), wrong = curveOf(fig(true));
+    const s = bspline(P, { order: 4, knots: [0, 1, 2, 3, 4, 5, 6, 7] });
+    const printed = reverseRows(spanBasis([0, 1, 2, 3, 4, 5, 6, 7], 4, 3));
+    for (const u of [0, 0.4, 1]) {
+      expect(right.point(u)[0]).toBeCloseTo(s.point(3 + u)[0]!, 9);
+      const w = blending(printed, u);
+      expect(wrong.point(u)[1]).toBeCloseTo(w.reduce((acc, x, j) => acc + x * P[j]![1]!, 0), 9);
+    }
+  });
+});
