@@ -136,6 +136,12 @@ function combination(row: readonly number[], names: readonly string[]): string {
     const [neg, pos] = nz[0]![0] < 0 ? [nz[0]!, nz[1]!] : [nz[1]!, nz[0]!];
     return `${coefficient(pos[0])}(${names[pos[1]]} − ${names[neg[1]]})`;
   }
+  // Integer weights with a common factor: "6(p₀ − 2p₁ + p₂)".
+  const gcd = (x: number, y: number): number => (y === 0 ? x : gcd(y, x % y));
+  if (nz.length > 2 && nz.every(([w]) => Number.isInteger(w))) {
+    const g = nz.reduce((acc, [w]) => gcd(acc, Math.abs(w)), 0);
+    if (g > 1) return `${g}(${linear(row.map((w) => w / g), (j) => names[j]!)})`;
+  }
   return linear(row, (j) => names[j]!);
 }
 
