@@ -300,7 +300,10 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
   const views = h("div", { class: "cl-views" }, editor.el, compare.el);
   const stage = h("section", { class: "cl-stage", "aria-label": "Canvas" }, views, knots.el, param.el);
   const showSettings = options.settings ?? true;
-  const side = h("div", { class: "cl-side" }, allowed.size > 1 ? toggles : null, showSettings ? curvePanel.el : null, labSlot.el, blending.el, matrix.el);
+  // Without the panel toggles nothing in the side column takes the focus, so the column
+  // itself does, for keyboard scrolling when its panels are taller than the box.
+  const sideAttrs = allowed.size > 1 ? { class: "cl-side" } : { class: "cl-side", tabindex: "0", role: "region", "aria-label": "Panels" };
+  const side = h("div", sideAttrs, allowed.size > 1 ? toggles : null, showSettings ? curvePanel.el : null, labSlot.el, blending.el, matrix.el);
   const body = h("div", { class: "cl-body" }, stage, side);
   app.append(toolbar.el, messages.el, notes.el, body, live);
   root.appendChild(app);
