@@ -54,6 +54,8 @@ export const PRESETS_NOT_LOADED = "The tutorial scenes have not been loaded yet.
  * hash), else `preset` (an id from the Tutorial scenes menu), else the default scene. Pure.
  * A preset is looked up with `find`, by default the tutorial scenes once they have been
  * fetched (`presets.get()` of ../ui/on-demand.ts); with none, a preset gives PRESETS_NOT_LOADED.
+ * A state that cannot be read is an `{ ok: false, error }` result, not an exception.
+ * @throws only what a custom `find` or a preset's scene builder throws
  */
 export function resolveScene(state: string | null, preset: string | null, find: PresetLookup | null = presets.now()?.findPreset ?? null): Resolved {
   if (state !== null && state.trim() !== "") {

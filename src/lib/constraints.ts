@@ -35,7 +35,10 @@ function formatCoefficient(c: number): string {
   return Number(c.toPrecision(6)).toString();
 }
 
-/** "f(0.5)", "f′(0)", "f″(1)", "f⁽³⁾(0)": how the UI and the messages name a constraint. */
+/**
+ * "f(0.5)", "f′(0)", "f″(1)", "f⁽³⁾(0)": how the UI and the messages name a constraint.
+ * @throws {TypeError} when `c` is not a constraint (a finite `u`, a non-negative integer `derivative`)
+ */
 export function constraintLabel(c: Constraint): string {
   const d = constraint(c, "constraint");
   const primes = d === 0 ? "" : d === 1 ? "′" : d === 2 ? "″" : d === 3 ? "‴" : `⁽${superscript(d)}⁾`;
@@ -176,6 +179,9 @@ function cleanZero(x: number): number {
 /**
  * The blending functions `b(u) = [1 u … uⁿ] · B` (Section 3.4), or their derivative of the
  * given order with respect to u: `f^(d)(u) = Σ_i b_i^(d)(u) p_i`.
+ * @throws {TypeError} when `basis` is not a matrix of finite numbers, `u` is not finite or
+ *   `derivative` is not a non-negative integer
+ * @throws {RangeError} when the result overflows
  */
 export function blending(basis: Matrix, u: number, derivative = 0): number[] {
   points(basis, "basis", 0, "basis");
@@ -195,6 +201,7 @@ export function blending(basis: Matrix, u: number, derivative = 0): number[] {
 /**
  * The same matrix for the descending power vector `[uⁿ … u 1]` that §6.3.1 of the tutorial
  * uses for its B-spline matrix: the rows in reverse order.
+ * @throws {TypeError} when `basis` is not a matrix of finite numbers
  */
 export function reverseRows(basis: Matrix): number[][] {
   return points(basis, "basis", 0, "basis").reverse();
@@ -215,7 +222,11 @@ export const CONSTRAINTS = /* @__PURE__ */ Object.freeze({
   line: /* @__PURE__ */ Object.freeze([{ u: 0 }, { u: 1 }] as Constraint[]),
 });
 
-/** f, f′, …, f^(n) at u = 0: the Taylor constraints, whose C is diag(k!) and exactly invertible. */
+/**
+ * f, f′, …, f^(n) at u = 0: the Taylor constraints, whose C is diag(k!) and exactly invertible.
+ * @throws {TypeError} when `degree` is not an integer or `u` is not finite
+ * @throws {RangeError} when `degree` is negative or above the largest degree the library builds
+ */
 export function taylorConstraints(degree: number, u = 0): Constraint[] {
   integer(degree, "degree", 0, MAX_DEGREE);
   finite(u, "u");

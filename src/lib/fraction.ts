@@ -7,6 +7,7 @@
  */
 import { integer } from "./validate.js";
 
+/** A fraction in lowest terms, as `fraction` returns it: numerator / denominator. */
 export interface Fraction {
   /** Numerator, carrying the sign. */
   readonly numerator: number;
@@ -48,6 +49,9 @@ export function fraction(x: number, maxDenominator = 10000, tolerance = 1e-12): 
 /**
  * A matrix entry as the UI shows it: "1/6", "−1/2", "3", or, when no short fraction
  * equals it, the decimal rounded to `digits` significant digits. Uses the true minus sign.
+ * @throws {TypeError} when `x` is not a finite number or `digits` is not an integer
+ * @throws {RangeError} when `digits` is outside 1…100 (so write `row.map((x) => formatEntry(x))`,
+ *   not `row.map(formatEntry)`, which passes the index as `digits`)
  */
 export function formatEntry(x: number, digits = 4): string {
   integer(digits, "digits", 1, 100);

@@ -50,7 +50,11 @@ export function clampedKnots(count: number, order: number, start = 0, end = coun
   return bounded(knots, "clampedKnots(start, end)");
 }
 
-/** Multiplicity of each distinct knot value, in order: [[value, count], …]. */
+/**
+ * Multiplicity of each distinct knot value, in order: [[value, count], …].
+ * @throws {TypeError} when a knot is not a finite number
+ * @throws {RangeError} when the knots decrease
+ */
 export function knotMultiplicities(knots: readonly number[]): [number, number][] {
   const out: [number, number][] = [];
   for (const k of checkKnots(knots)) {

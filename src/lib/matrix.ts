@@ -11,6 +11,8 @@ const rowsOf = (a: unknown, what: string) => points(a, what, 0, what);
 /**
  * The n × n identity matrix.
  * @param n - its size
+ * @throws {TypeError} when `n` is not an integer
+ * @throws {RangeError} when `n` is negative or above 4096
  */
 export function identity(n: number): number[][] {
   integer(n, "n", 0, 4096);
@@ -54,6 +56,7 @@ export function product(a: Matrix, b: Matrix): number[][] {
 
 /**
  * Aᵀ: rows become columns. A new matrix; `a` is not changed.
+ * @throws {TypeError} when `a` is not a matrix of finite numbers (rows of one length)
  */
 export function transpose(a: Matrix): number[][] {
   rowsOf(a, "a");

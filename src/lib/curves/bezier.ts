@@ -8,7 +8,11 @@ import { familyBasis, taylorConstraints } from "../constraints.js";
 import { PolyCurve, type PieceSpec } from "../polynomial.js";
 import { MAX_DEGREE, bounded, finite, integer, points as checkPoints } from "../validate.js";
 
-/** C(n, k). Exact for every n used here (n ≤ 60). */
+/**
+ * C(n, k); 0 when k < 0 or k > n. Exact for every n used here (n ≤ 60).
+ * @throws {TypeError} when `n` or `k` is not an integer
+ * @throws {RangeError} when `n` is negative or C(n, k) overflows
+ */
 export function binomial(n: number, k: number): number {
   integer(n, "n", 0, Infinity);
   integer(k, "k", -Infinity, Infinity);
@@ -75,7 +79,11 @@ export function bezierBasis(degree: number): number[][] {
   return b.map((r) => r.slice());
 }
 
-/** Bernstein polynomial b_{i,n}(u) = C(n, i) uⁱ (1 − u)ⁿ⁻ⁱ (§6.1). */
+/**
+ * Bernstein polynomial b_{i,n}(u) = C(n, i) uⁱ (1 − u)ⁿ⁻ⁱ (§6.1).
+ * @throws {TypeError} when `n` or `i` is not an integer or `u` is not finite
+ * @throws {RangeError} when `n` is negative or the value overflows
+ */
 export function bernstein(n: number, i: number, u: number): number {
   integer(i, "i", -Infinity, Infinity);
   return bounded(binomial(n, i) * finite(u, "u") ** i * (1 - u) ** (n - i), "bernstein(n, i, u)");
