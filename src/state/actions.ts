@@ -30,15 +30,53 @@ function clampCoord(p: readonly number[]): Vec {
   return [f(p[0]!), f(p[1]!)];
 }
 
-/** The scene with curve `ci` replaced by `next(curve)`; unchanged if ci is out of range. */
+/**
+ * The scene with curve `ci` replaced by `next(curve)`; unchanged if ci is out of range. The
+ * new curve is kept consistent (see `consistent`), whatever the edit did to its points, and
+ * a selected point that no longer exists is deselected.
+ */
 export function withCurve(scene: Scene, ci: number, next: (c: CurveState) => CurveState): Scene {
   const c = scene.curves[ci];
   if (!c) return scene;
   const n = next(c);
   if (n === c) return scene;
   const curves = scene.curves.slice();
-  curves[ci] = n;
-  return { ...scene, curves };
+  const curve = (curves[ci] = consistent(n));
+  // An edit that drops points (a lab degree, a removed knot) may drop the selected one.
+  const lost = scene.selected === ci && scene.selectedPoint >= curve.points.length;
+  return { ...scene, curves, ...(lost ? { selectedPoint: -1 } : {}) };
+}
+
+/** `list` cut or padded with `fill(i)` to n entries; an empty list (the defaults) stays empty. */
+function resized<T>(list: readonly T[], n: number, fill: (i: number) => T): T[] {
+  return list.length === 0 ? [] : Array.from({ length: n }, (_, i) => (i < list.length ? list[i]! : fill(i)));
+}
+
+/**
+ * A curve whose lists agree with its points, as repairScene requires: Hermite tangents and
+ * T/C/B values are empty or one per point (cut, or padded with their defaults, when an edit
+ * such as a Bézier split, a knot insertion or a lab degree changed the count), and a custom
+ * knot vector has points + order entries, or gives way to the default ends. An edit that
+ * keeps the counts (most of them) returns the curve itself.
+ */
+function consistent(c: CurveState): CurveState {
+  const n = c.points.length;
+  const { t, c: cont, b } = c.tcb;
+  const badTcb = [t, cont, b].some((a) => a.length !== 0 && a.length !== n);
+  const badTangents = c.tangents.length !== 0 && c.tangents.length !== n;
+  const badKnots = c.bsplineEnds === "custom" ? c.knots.length !== n + c.order : c.knots.length !== 0;
+  if (!badTcb && !badTangents && !badKnots) return c;
+  const out: CurveState = { ...c };
+  if (badTcb) out.tcb = { t: resized(t, n, () => c.tension), c: resized(cont, n, () => 0), b: resized(b, n, () => 0) };
+  if (badTangents) {
+    const defaults = fillTangents(c.points, []);
+    out.tangents = resized(c.tangents, n, (i) => defaults[i]!);
+  }
+  if (badKnots) {
+    if (c.bsplineEnds === "custom") out.bsplineEnds = "restricted";
+    out.knots = [];
+  }
+  return out;
 }
 
 /** Changes settings of one curve (tension, alpha, ends, order, colour, …). */
@@ -147,7 +185,8 @@ export function setFamily(scene: Scene, ci: number, family: Family): Scene {
       case "constraints": {
         const m = clamp(n, 2, LIMITS.labRows);
         const points = c.points.slice(0, m);
-        while (points.length < m) points.push([points[0]![0] + points.length, points[0]![1]]);
+        const first = points[0] ?? [0, 0];
+        while (points.length < m) points.push([first[0] + points.length, first[1]]);
         next.points = points;
         if (c.constraints.length !== m) next.constraints = defaultLabRows(m);
         break;
@@ -179,8 +218,9 @@ export function insertPoint(scene: Scene, ci: number, index: number, p: readonly
   const next: CurveState = { ...c, points };
   if (c.family === "hermite" || c.tangents.length > 0) {
     const t = fillTangents(c.points, c.tangents);
-    const a = c.points[Math.max(0, i - 1)]!, b = c.points[Math.min(c.points.length - 1, i)]!;
-    t.splice(i, 0, tangent ? clampCoord(tangent) : [(b[0] - a[0]) / 2 || 1, (b[1] - a[1]) / 2]);
+    const a = c.points[Math.max(0, i - 1)], b = c.points[Math.min(c.points.length - 1, i)];
+    // Half the step between the neighbours, or (1, 0) for the first point of a curve.
+    t.splice(i, 0, tangent ? clampCoord(tangent) : a && b ? [(b[0] - a[0]) / 2 || 1, (b[1] - a[1]) / 2] : [1, 0]);
     next.tangents = t;
   }
   if (c.tcb.t.length || c.tcb.c.length || c.tcb.b.length) {
@@ -232,7 +272,7 @@ export function deletePoint(scene: Scene, ci: number, index: number): Scene {
   }
   if (c.family === "bspline" && next.points.length < c.order) next.order = next.points.length;
   let s = withCurve(scene, ci, () => next);
-  if (s.selected === ci && s.selectedPoint >= from) {
+  if (scene.selected === ci && scene.selectedPoint >= from) {
     s = { ...s, selectedPoint: Math.min(Math.max(from - 1, 0), next.points.length - 1) };
   }
   return s;
@@ -267,12 +307,21 @@ export function knotsEditable(c: CurveState): boolean {
   return c.family === "bspline" && (c.bsplineEnds === "restricted" || c.bsplineEnds === "clamped" || c.bsplineEnds === "custom");
 }
 
+/** The curve's knot vector, or null when its ends cannot make one (an order above the point count). */
+function knotsOf(c: CurveState): number[] | null {
+  try {
+    return bsplineKnots(c);
+  } catch {
+    return null;
+  }
+}
+
 /** Moves knot k to `value`, kept between its neighbours; the knot vector becomes 'custom'. */
 export function setKnot(scene: Scene, ci: number, k: number, value: number): Scene {
   return withCurve(scene, ci, (c) => {
     if (!knotsEditable(c) || !Number.isFinite(value)) return c;
-    const knots = bsplineKnots(c);
-    if (k < 0 || k >= knots.length) return c;
+    const knots = knotsOf(c);
+    if (!knots || k < 0 || k >= knots.length) return c;
     const lo = k > 0 ? knots[k - 1]! : -LIMITS.coordinate, hi = k + 1 < knots.length ? knots[k + 1]! : LIMITS.coordinate;
     knots[k] = clamp(value, lo, hi);
     return { ...c, bsplineEnds: "custom" as BSplineEnds, knots };
@@ -288,7 +337,12 @@ export function insertKnotAt(scene: Scene, ci: number, t: number): Scene {
   return withCurve(scene, ci, (c) => {
     if (!knotsEditable(c) || c.points.length >= LIMITS.points) return c;
     try {
-      const r = boehmInsert(c.points, { order: c.order, knots: bsplineKnots(c) }, t);
+      const knots = bsplineKnots(c);
+      let r = boehmInsert(c.points, { order: c.order, knots }, t);
+      // The library takes a t a rounding error outside the domain; the knot itself goes at the
+      // domain's end, or the knot vector would decrease.
+      const lo = knots[c.order - 1]!, hi = knots[c.points.length]!;
+      if (t < lo || t > hi) r = boehmInsert(c.points, { order: c.order, knots }, clamp(t, lo, hi));
       return { ...c, points: r.points.map(vec), knots: r.knots, bsplineEnds: "custom" as BSplineEnds };
     } catch {
       return c;
@@ -303,8 +357,8 @@ export function insertKnotAt(scene: Scene, ci: number, t: number): Scene {
 export function removeKnot(scene: Scene, ci: number, k: number): Scene {
   return withCurve(scene, ci, (c) => {
     if (!knotsEditable(c) || c.points.length <= Math.max(2, c.order)) return c;
-    const knots = bsplineKnots(c);
-    if (k < 0 || k >= knots.length) return c;
+    const knots = knotsOf(c);
+    if (!knots || k < 0 || k >= knots.length) return c;
     knots.splice(k, 1);
     const pi = clamp(k - Math.floor(c.order / 2), 0, c.points.length - 1);
     const points = c.points.slice();

@@ -92,8 +92,9 @@ const edgeDistance = (a: readonly number[], b: readonly number[], q: readonly nu
 /**
  * A new point after point i of curve ci (the keyboard's Insert, the panel's "Add point"):
  * halfway to the next point, or beyond the last; a piecewise Bézier instead splits the
- * segment that holds point i at its middle, keeping degree·m + 1 points. The new point is
- * selected. Null when the family takes no points this way.
+ * segment that holds point i at its middle, keeping degree·m + 1 points; a curve with no
+ * points gets one at the centre of the view. The new point is selected. Null when the family
+ * takes no points this way.
  */
 export function insertAfter(scene: Scene, ci: number, i: number): Inserted | null {
   const c = scene.curves[ci];
@@ -103,6 +104,10 @@ export function insertAfter(scene: Scene, ci: number, i: number): Inserted | nul
     const seg = Math.min(Math.floor(Math.max(i, 0) / c.degree), (c.points.length - 1) / c.degree - 1);
     next = splitBezierSegment(scene, ci, seg, 0.5);
     at = seg * c.degree + c.degree;
+  } else if (c.points.length === 0) {
+    // A curve with no points (as a link may hold) gets its first one at the centre of the view.
+    at = 0;
+    next = insertPoint(scene, ci, 0, [scene.view.x, scene.view.y]);
   } else {
     const k = i < 0 ? c.points.length - 1 : i;
     at = k + 1;
