@@ -422,7 +422,7 @@ export function addCurve(scene: Scene, family: Family = "catmullRom"): Scene {
   if (scene.curves.length >= LIMITS.curves) return scene;
   const src = scene.curves[scene.selected];
   const points: Vec[] = src
-    ? src.points.slice(0, 64).map((p) => [p[0], p[1] - 1] as Vec)
+    ? src.points.slice(0, 64).map((p) => clampCoord([p[0], p[1] - 1]))
     : [[1, 1], [3, 4], [6, 2], [9, 4]];
   let s: Scene = { ...scene, curves: [...scene.curves, makeCurveState("polyline", points)], selected: scene.curves.length, selectedPoint: -1 };
   s = setFamily(s, s.curves.length - 1, family);

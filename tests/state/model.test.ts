@@ -704,6 +704,12 @@ describe("sequences the model test found", () => {
     valid(next);
   });
 
+  it("a new curve, one unit below the selected one, stays within the coordinate limit", () => {
+    const s = addCurve(makeScene([makeCurveState("polyline", [[0, -LIMITS.coordinate + 0.5], [1, 2]])]));
+    expect(s.curves[1]!.points).toEqual([[0, -LIMITS.coordinate], [1, 1]]);
+    valid(s);
+  });
+
   it("Hermite tangents follow the points when a piecewise Bézier is split", () => {
     let s = setFamily(makeScene([makeCurveState("catmullRom", four)]), 0, "hermite");
     s = setFamily(s, 0, "bezierSpline");
