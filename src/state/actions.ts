@@ -135,7 +135,7 @@ function fillTangents(points: readonly Vec[], tangents: readonly Vec[]): Vec[] {
     if (t) return vec(t);
     const a = points[Math.max(0, i - 1)]!, b = points[Math.min(points.length - 1, i + 1)]!;
     const k = i === 0 || i === points.length - 1 ? 1 : 0.5;
-    return [k * (b[0] - a[0]), k * (b[1] - a[1])];
+    return clampCoord([k * (b[0] - a[0]), k * (b[1] - a[1])]);
   });
 }
 

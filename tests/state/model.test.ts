@@ -589,6 +589,7 @@ describe("model-based test of the scene state and its undo history", () => {
       minLength: HISTORY_LIMIT + 20,
       maxLength: HISTORY_LIMIT + 80,
     });
+    let dropped = 0;
     fc.assert(
       fc.property(start, many, (s0, cmds) => {
         checks.codec = false;
@@ -598,9 +599,8 @@ describe("model-based test of the scene state and its undo history", () => {
           checks.codec = true;
         }
       }),
-      { seed: seed(2), numRuns: Number(process.env.LIMIT_RUNS ?? 15) },
+      { seed: seed(2), numRuns: Number(process.env.LIMIT_RUNS ?? 40), endOnFailure: process.env.NO_SHRINK === "1" },
     );
-    let dropped = 0;
     function overTheLimit(s0: Scene, cmds: Cmd[]): void {
       const { model, real } = setup(s0);
       fc.modelRun(() => ({ model, real }), cmds);
@@ -707,6 +707,13 @@ describe("sequences the model test found", () => {
   it("a new curve, one unit below the selected one, stays within the coordinate limit", () => {
     const s = addCurve(makeScene([makeCurveState("polyline", [[0, -LIMITS.coordinate + 0.5], [1, 2]])]));
     expect(s.curves[1]!.points).toEqual([[0, -LIMITS.coordinate], [1, 1]]);
+    valid(s);
+  });
+
+  it("the tangents a curve gets when it becomes Hermite stay within the coordinate limit", () => {
+    const L = LIMITS.coordinate;
+    const s = setFamily(makeScene([makeCurveState("polyline", [[0, -L + 1], [0, 2]])]), 0, "hermite");
+    expect(s.curves[0]!.tangents).toEqual([[0, L], [0, L]]);
     valid(s);
   });
 
