@@ -297,7 +297,7 @@ export function splitBezierSegment(scene: Scene, ci: number, k: number, u: numbe
 /** Raises a single Bézier segment's degree by one without changing its shape. */
 export function elevate(scene: Scene, ci: number): Scene {
   return withCurve(scene, ci, (c) => {
-    if (c.family !== "bezier" || c.points.length >= LIMITS.degree + 1) return c;
+    if (c.family !== "bezier" || c.points.length === 0 || c.points.length >= LIMITS.degree + 1) return c;
     return { ...c, points: elevateBezier(c.points).map(vec) };
   });
 }
