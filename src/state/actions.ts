@@ -186,7 +186,7 @@ export function setFamily(scene: Scene, ci: number, family: Family): Scene {
         const m = clamp(n, 2, LIMITS.labRows);
         const points = c.points.slice(0, m);
         const first = points[0] ?? [0, 0];
-        while (points.length < m) points.push([first[0] + points.length, first[1]]);
+        while (points.length < m) points.push(clampCoord([first[0] + points.length, first[1]]));
         next.points = points;
         if (c.constraints.length !== m) next.constraints = defaultLabRows(m);
         break;
@@ -405,7 +405,7 @@ export function setLabDegree(scene: Scene, ci: number, degree: number): Scene {
     const points = c.points.slice(0, m);
     while (points.length < m) {
       const a = points[points.length - 2] ?? [0, 0], b = points[points.length - 1] ?? [1, 0];
-      points.push([2 * b[0] - a[0], 2 * b[1] - a[1]]);
+      points.push(clampCoord([2 * b[0] - a[0], 2 * b[1] - a[1]]));
     }
     const rows = c.constraints.slice(0, m).map((r) => ({
       u: r.u,

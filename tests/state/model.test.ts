@@ -718,6 +718,16 @@ describe("sequences the model test found", () => {
     valid(s);
   });
 
+  it("controls a constraint lab adds stay within the coordinate limit", () => {
+    const L = LIMITS.coordinate;
+    const s = setFamily(makeScene([makeCurveState("polyline", [[L - 0.5, 0]])]), 0, "constraints");
+    expect(s.curves[0]!.points).toEqual([[L - 0.5, 0], [L, 0]]);
+    valid(s);
+    const t = setLabDegree(s, 0, 3);
+    expect(t.curves[0]!.points.slice(2)).toEqual([[L, 0], [L, 0]]);
+    valid(t);
+  });
+
   it("Elevate degree on a Bézier with no points changes nothing, and does not throw", () => {
     const s = makeScene([makeCurveState("bezier", [])]);
     expect(elevate(s, 0)).toBe(s);
