@@ -109,6 +109,7 @@ export class KnotLine {
     this.#presets.querySelectorAll("button").forEach((b) => ((b as HTMLButtonElement).disabled = this.#app.readonly));
     // Coincident knots stack, one target above the other: the axis grows to hold the highest stack.
     this.#axis.style.setProperty("--stack", String(knots.length > MAX_BUTTONS ? 1 : Math.max(1, ...mult.values())));
+    this.#axis.style.setProperty("--step", editable ? "24px" : "9px");
     if (knots.length > MAX_BUTTONS) {
       this.#buttons = [];
       this.#knots.replaceChildren();
