@@ -12,7 +12,7 @@ import AxeBuilder from "@axe-core/playwright";
 import { expect, test, type Locator, type Page } from "@playwright/test";
 import { STRICT_CSP, serveStatic } from "../scripts/serve-static.mjs";
 import { decodeState } from "../src/state/codec.js";
-import { watchErrors } from "./helpers.js";
+import { inked, watchErrors } from "./helpers.js";
 
 const SITE = "dist/site";
 /** The rules the project's accessibility checks hold every page to: WCAG 2.x, levels A and AA. */
@@ -43,16 +43,6 @@ async function watchViolations(page: Page): Promise<() => Promise<string[]>> {
   return () => page.evaluate(() => (window as unknown as { __violations: string[] }).__violations);
 }
 
-/** How many pixels of an embed's main canvas differ from its top-left corner (as e2e/embed.spec.ts). */
-async function inked(el: Locator): Promise<number> {
-  return el.locator(".cl-view-main canvas").evaluate((c) => {
-    const cv = c as HTMLCanvasElement;
-    const d = cv.getContext("2d")!.getImageData(0, 0, cv.width, cv.height).data;
-    let n = 0;
-    for (let i = 0; i < d.length; i += 16) if (Math.abs(d[i]! - d[0]!) + Math.abs(d[i + 1]! - d[1]!) + Math.abs(d[i + 2]! - d[2]!) > 60) n++;
-    return n;
-  });
-}
 
 /** Starts every figure of the page (they start when scrolled into view) and waits for its drawing. */
 async function startFigures(page: Page): Promise<number> {

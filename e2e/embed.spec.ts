@@ -3,7 +3,7 @@
  * iframe page.
  */
 import { expect, test, type Locator, type Page } from "@playwright/test";
-import { watchErrors } from "./helpers.js";
+import { inked, watchErrors } from "./helpers.js";
 
 type Lab = HTMLElement & { state: string; started: boolean };
 
@@ -27,16 +27,6 @@ async function ready(el: Locator): Promise<void> {
   await el.page().waitForTimeout(120);
 }
 
-/** How many pixels of the embed's main canvas differ from its top-left corner (the background). */
-async function inked(el: Locator): Promise<number> {
-  return el.locator(".cl-view-main canvas").evaluate((c) => {
-    const cv = c as HTMLCanvasElement;
-    const d = cv.getContext("2d")!.getImageData(0, 0, cv.width, cv.height).data;
-    let n = 0;
-    for (let i = 0; i < d.length; i += 16) if (Math.abs(d[i]! - d[0]!) + Math.abs(d[i + 1]! - d[1]!) + Math.abs(d[i + 2]! - d[2]!) > 60) n++;
-    return n;
-  });
-}
 
 async function dragBy(page: Page, from: { x: number; y: number }, dx: number, dy: number): Promise<void> {
   await page.mouse.move(from.x, from.y);

@@ -2,7 +2,7 @@
  * Shared steps for the end-to-end tests: reading the app's state from its DOM (point buttons
  * carry their world coordinates, the matrix is a table) and driving it with the real mouse.
  */
-import { expect, type Page } from "@playwright/test";
+import { expect, type Locator, type Page } from "@playwright/test";
 
 /** Collects page errors and console errors for a test to assert on. */
 export function watchErrors(page: Page): string[] {
@@ -88,4 +88,15 @@ export async function drag(page: Page, a: { x: number; y: number }, b: { x: numb
 export async function pixels(page: Page, selector: string): Promise<Buffer> {
   await settle(page);
   return page.locator(selector).first().screenshot();
+}
+
+/** How many pixels of the embed's main canvas differ from its top-left corner (the background). */
+export async function inked(el: Locator): Promise<number> {
+  return el.locator(".cl-view-main canvas").evaluate((c) => {
+    const cv = c as HTMLCanvasElement;
+    const d = cv.getContext("2d")!.getImageData(0, 0, cv.width, cv.height).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 16) if (Math.abs(d[i]! - d[0]!) + Math.abs(d[i + 1]! - d[1]!) + Math.abs(d[i + 2]! - d[2]!) > 60) n++;
+    return n;
+  });
 }
