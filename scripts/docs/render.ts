@@ -149,6 +149,13 @@ function figures(html: string, appHref: string): string {
   });
 }
 
+/** `u_{k+1}` and `p_k` (one letter, an underscore, an index) as `u<sub>k+1</sub>`, `p<sub>k</sub>`. */
+export function subscripts(html: string): string {
+  return html
+    .replace(/([A-Za-zα-ωΑ-Ω′])_\{([^{}<>]+)\}/g, "$1<sub>$2</sub>")
+    .replace(/(^|[^A-Za-z0-9_])([A-Za-zα-ωΑ-Ω])_([A-Za-z0-9])(?![A-Za-z0-9_])/g, "$1$2<sub>$3</sub>");
+}
+
 /** Renders one Markdown page (after the build-time directives) to the HTML of its `<main>`. */
 export function renderMarkdown(markdown: string, file: string): RenderedPage {
   const depth = file.split("/").length - 1;
@@ -167,6 +174,12 @@ export function renderMarkdown(markdown: string, file: string): RenderedPage {
         const id = anchor(text);
         headings.push({ depth: level, id, text });
         return `<h${level} id="${id}">${inner}</h${level}>\n`;
+      },
+      // Prose writes subscripts as in plain-text mathematics, u_k and u_{k+d}: set them as
+      // subscripts (code spans and blocks keep the underscores).
+      text(token) {
+        const html = "tokens" in token && token.tokens ? this.parser.parseInline(token.tokens) : "escaped" in token && token.escaped ? token.text : escapeHtml(token.text);
+        return "tokens" in token && token.tokens ? html : subscripts(html);
       },
       code({ text, lang }) {
         const language = (lang ?? "").split(/\s+/)[0] ?? "";

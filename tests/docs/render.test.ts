@@ -17,6 +17,14 @@ describe("the docs renderer", () => {
     expect(rewriteHref("../../src/lib/curves/hermite.ts")).toBe("../../src/lib/curves/hermite.ts");
   });
 
+  it("sets u_k and u_{k+1} in prose as subscripts, and leaves code and longer names alone", () => {
+    const { html } = renderMarkdown("# T\n\nOn [u_k, u_{k+d}] the weight p_i; `u_{k+1}` and snake_case stay.\n\n```ts\nconst u_k = 1;\n```\n", "x.md");
+    expect(html).toContain("[u<sub>k</sub>, u<sub>k+d</sub>] the weight p<sub>i</sub>;");
+    expect(html).toContain("<code>u_{k+1}</code>");
+    expect(html).toContain("snake_case");
+    expect(html).toContain("const u_k = 1;");
+  });
+
   it("makes GitHub's heading anchors, numbering repeats", () => {
     expect(slug("Section 3: constraints → matrices")).toBe("section-3-constraints--matrices");
     expect(slug("The `<curve-lab>` element")).toBe("the-curve-lab-element");
