@@ -218,6 +218,9 @@ test("the status region says where a control came to rest, the continuity at a j
   await open(page);
   const p3 = page.getByRole("button", { name: "Control point 3", exact: true });
   await p3.focus();
+  // Point 3 is a joint, so its focus says the joint's continuity first (messages said close
+  // together are joined, so wait for it before the key).
+  await expect(live(page)).toHaveText("Joint at t = 2: C1");
   await page.keyboard.press("ArrowRight");
   await expect(live(page)).toHaveText("Control point 3 moved to (4.6, 5.0)");
   // A held key: one message, with the end position.
