@@ -105,7 +105,7 @@ export class ParamBar {
       setAttr(this.#play, "aria-label", playing ? "Pause" : "Play");
       const calm = this.#calm?.matches ?? false;
       if (this.#play.disabled !== (calm && !playing)) this.#play.disabled = calm && !playing;
-      setAttr(this.#play, "title", calm ? "Play is off: the system asks for reduced motion" : "Play");
+      setAttr(this.#play, "title", calm ? "Play is off: the system asks for reduced motion" : playing ? "Pause" : "Play");
       for (const [k, input] of this.#toggles) if (input.checked !== scene.show[k]) input.checked = scene.show[k];
       this.#compare.set(scene.compare ?? "");
     }
