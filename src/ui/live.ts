@@ -26,6 +26,7 @@ export class LiveRegion {
   readonly #el: HTMLElement;
   readonly #parts = new Map<string, string>();
   #timer = 0;
+  #frame = 0;
   #due = 0;
   #seq = 0;
 
@@ -52,11 +53,17 @@ export class LiveRegion {
     this.#timer = 0;
     const text = [...this.#parts.values()].join(" ");
     this.#parts.clear();
-    requestAnimationFrame(() => (this.#el.textContent = text));
+    this.#frame = requestAnimationFrame(() => {
+      this.#frame = 0;
+      this.#el.textContent = text;
+    });
   }
 
   destroy(): void {
     clearTimeout(this.#timer);
+    cancelAnimationFrame(this.#frame);
+    this.#timer = 0;
+    this.#frame = 0;
   }
 }
 
