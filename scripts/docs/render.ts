@@ -12,7 +12,7 @@
  * and by the tests in tests/docs/.
  */
 import { existsSync, readFileSync, readdirSync } from "node:fs";
-import { dirname, join, posix, relative, sep } from "node:path";
+import { join, posix, relative, sep } from "node:path";
 import { pathToFileURL } from "node:url";
 import { Marked, type Tokens } from "marked";
 import { encodeState } from "../../src/state/codec.js";
@@ -310,6 +310,3 @@ export async function buildDocs(root: string): Promise<SiteFile[]> {
   for (const src of sourceFiles(root)) files.push({ path: src, content: readFileSync(join(root, src), "utf8") });
   return files;
 }
-
-/** The repository root, from this file's place in it. */
-export const REPO_ROOT = join(dirname(new URL(import.meta.url).pathname), "../..");
