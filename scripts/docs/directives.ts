@@ -68,6 +68,7 @@ import {
 import { basisDerivatives } from "../../src/lib/curves/bspline.js";
 import { decodeState, encodeState, makeCurveState, makeScene, PANELS, type CurveState, type Family, type Scene } from "../../src/state/index.js";
 import { build } from "../../src/state/build.js";
+import { htmlText as esc } from "../../src/ui/embed-code.js";
 
 /** Thrown for a directive that cannot be expanded; the message names file, line and directive. */
 export class DirectiveError extends Error {
@@ -90,10 +91,6 @@ const SUB = "₀₁₂₃₄₅₆₇₈₉";
 const SUP = "⁰¹²³⁴⁵⁶⁷⁸⁹";
 const sub = (n: number) => String(n).replace(/\d/g, (c) => SUB[Number(c)]!);
 const sup = (n: number) => String(n).replace(/\d/g, (c) => SUP[Number(c)]!);
-
-function esc(s: string): string {
-  return s.replace(/&/g, "&amp;").replace(/</g, "&lt;").replace(/>/g, "&gt;").replace(/"/g, "&quot;");
-}
 
 /** "u", "u²", "1" for the power u^r. */
 function power(r: number, v = "u"): string {

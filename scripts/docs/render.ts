@@ -17,6 +17,7 @@ import { pathToFileURL } from "node:url";
 import { Marked, type Tokens } from "marked";
 import { encodeState } from "../../src/state/codec.js";
 import { findPreset } from "../../src/state/presets.js";
+import { htmlText as escapeHtml } from "../../src/ui/embed-code.js";
 import { apiMarkdown, extractApi } from "./api.js";
 import { slug, slugger } from "./slug.js";
 
@@ -91,8 +92,6 @@ export function titleOf(markdown: string, fallback = "curvelab"): string {
   const m = /^# (.+)$/m.exec(markdown);
   return m ? m[1]!.replace(/[`*_]/g, "").replace(/\[([^\]]*)\]\([^)]*\)/g, "$1").trim() : fallback;
 }
-
-const escapeHtml = (s: string) => s.replace(/&/g, "&amp;").replace(/</g, "&lt;").replace(/>/g, "&gt;").replace(/"/g, "&quot;");
 
 /** A link target rewritten for the site: a relative `x.md` (with or without #anchor) becomes `x.html`. */
 export function rewriteHref(href: string): string {
