@@ -118,13 +118,6 @@ export async function loadDirectives(root: string): Promise<Expand> {
   return mod.expandDirectives;
 }
 
-/** The text an empty figure shows before it starts and when printed: its preset's title. */
-function figureText(attrs: string): string {
-  const preset = /\bpreset="([^"]*)"/.exec(attrs)?.[1];
-  const p = preset ? findPreset(preset) : undefined;
-  return p ? `${p.title} (${p.section})` : "An interactive curve";
-}
-
 /**
  * Every `<curve-lab>` becomes a figure: the element (given the preset's title as its text when
  * it has none, so that there is something to read before it starts or without JavaScript),
@@ -132,12 +125,14 @@ function figureText(attrs: string): string {
  */
 function figures(html: string, appHref: string): string {
   return html.replace(/(?:<p>\s*)?<curve-lab\b([^>]*)>([\s\S]*?)<\/curve-lab>(?:\s*<\/p>)?/g, (_m, attrs: string, inner: string) => {
-    const own = inner.replace(/<[^>]*>/g, "").trim();
-    const text = own || escapeHtml(figureText(attrs));
     const state = /\bstate="([^"]*)"/.exec(attrs)?.[1];
     const preset = /\bpreset="([^"]*)"/.exec(attrs)?.[1];
+    const found = preset ? findPreset(preset) : undefined;
+    // An empty figure shows its preset's title before it starts and when printed.
+    const own = inner.replace(/<[^>]*>/g, "").trim();
+    const text = own || escapeHtml(found ? `${found.title} (${found.section})` : "An interactive curve");
     // The caption links to the same scene in the app: the state, or the preset's scene encoded.
-    const p = !state && preset ? findPreset(preset) : undefined;
+    const p = state ? undefined : found;
     const link = state ? `${appHref}#${state}` : p ? `${appHref}#${encodeState(p.scene())}` : appHref;
     const body = own ? inner.trim() : `<p>${text}</p>`;
     return (
