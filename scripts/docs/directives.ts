@@ -68,6 +68,7 @@ import {
 import { basisDerivatives } from "../../src/lib/curves/bspline.js";
 import { decodeState, encodeState, makeCurveState, makeScene, PANELS, type CurveState, type Family, type Scene } from "../../src/state/index.js";
 import { build } from "../../src/state/build.js";
+import { sub, sup } from "../../src/ui/dom.js";
 import { htmlText as esc } from "../../src/ui/embed-code.js";
 
 /** Thrown for a directive that cannot be expanded; the message names file, line and directive. */
@@ -86,11 +87,6 @@ class ArgError extends Error {}
 
 // ---------------------------------------------------------------------------------------
 // Small formatting helpers
-
-const SUB = "₀₁₂₃₄₅₆₇₈₉";
-const SUP = "⁰¹²³⁴⁵⁶⁷⁸⁹";
-const sub = (n: number) => String(n).replace(/\d/g, (c) => SUB[Number(c)]!);
-const sup = (n: number) => String(n).replace(/\d/g, (c) => SUP[Number(c)]!);
 
 /** "u", "u²", "1" for the power u^r. */
 function power(r: number, v = "u"): string {
