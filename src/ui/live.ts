@@ -10,7 +10,7 @@
  */
 import { isClosed } from "../state/closed.js";
 import type { Scene } from "../state/scene.js";
-import { jointLabels } from "../render/continuity.js";
+import { jointLabels, type JointLabel } from "../render/continuity.js";
 import type { UiState } from "./context.js";
 import { curveHandles } from "./handles.js";
 import type { Store } from "./store.js";
@@ -88,6 +88,14 @@ export function movedText(name: string, pos: readonly number[], decimals = 1): s
 /** "t = 2", as the joint labels write a parameter. */
 export const tText = (t: number) => String(Number(t.toPrecision(6))).replace("-", "−");
 
+/** The joints of the scene's selected curve, as the canvas labels them; null when it did not build. */
+export function selectedJoints(store: Store, scene: Scene): readonly JointLabel[] | null {
+  const c = scene.curves[scene.selected];
+  const e = store.entries()[scene.selected];
+  if (!c || !e?.good || !e.built.ok) return null;
+  return jointLabels(e.good.curve, isClosed(c));
+}
+
 interface Joints {
   readonly ci: number;
   readonly family: string;
@@ -115,12 +123,9 @@ export class SceneWatch {
   }
 
   #read(scene: Scene): Joints | null {
-    const ci = scene.selected;
-    const c = scene.curves[ci];
-    const e = this.#store.entries()[ci];
-    if (!c || !e?.good || !e.built.ok) return null;
-    const labels = jointLabels(e.good.curve, isClosed(c));
-    return { ci, family: c.family, ts: labels.map((l) => l.t), texts: labels.map((l) => l.text) };
+    const labels = selectedJoints(this.#store, scene);
+    if (!labels) return null;
+    return { ci: scene.selected, family: scene.curves[scene.selected]!.family, ts: labels.map((l) => l.t), texts: labels.map((l) => l.text) };
   }
 
   /** Forgets the joints seen so far: a new scene (a preset, a link) is not an edit to report. */

@@ -14,11 +14,9 @@ import type { Scene, Vec } from "../state/scene.js";
 import { gridStep } from "../render/grid.js";
 import { toScreen, type Viewport } from "../render/viewport.js";
 import type { LabContext } from "./context.js";
-import { isClosed } from "../state/closed.js";
-import { jointLabels } from "../render/continuity.js";
 import { h } from "./dom.js";
 import { curveHandles, moveHandle, type Handle } from "./handles.js";
-import { decimalsFor, movedText, tText } from "./live.js";
+import { decimalsFor, movedText, selectedJoints, tText } from "./live.js";
 
 /** Above this many controls, only the selected one is a tab stop. */
 const TAB_ALL = 32;
@@ -146,13 +144,9 @@ export class PointOverlay {
     this.#app.setUi({ highlight: t.hd.input });
     // A point where two pieces meet: its continuity, as the canvas's label shows it.
     if (t.hd.kind === "point") {
-      const c = store.scene.curves[store.scene.selected];
-      const e = store.entries()[store.scene.selected];
-      if (c && e?.good && e.built.ok) {
-        const near = (p: readonly number[]) => Math.hypot(p[0]! - t.hd.pos[0], p[1]! - t.hd.pos[1]) <= 1e-9 * Math.max(1, Math.hypot(t.hd.pos[0], t.hd.pos[1]));
-        const j = jointLabels(e.good.curve, isClosed(c)).find((l) => near(l.point));
-        if (j) this.#app.announce(`Joint at t = ${tText(j.t)}: ${j.text}`, { key: "joint" });
-      }
+      const near = (p: readonly number[]) => Math.hypot(p[0]! - t.hd.pos[0], p[1]! - t.hd.pos[1]) <= 1e-9 * Math.max(1, Math.hypot(t.hd.pos[0], t.hd.pos[1]));
+      const j = selectedJoints(store, store.scene)?.find((l) => near(l.point));
+      if (j) this.#app.announce(`Joint at t = ${tText(j.t)}: ${j.text}`, { key: "joint" });
     }
   }
 
