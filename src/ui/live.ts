@@ -68,7 +68,7 @@ export class LiveRegion {
 }
 
 /** A coordinate as the messages write it: at least one decimal, at most the step's. */
-export function coordText(x: number, decimals = 1): string {
+function coordText(x: number, decimals = 1): string {
   const d = Math.max(1, Math.min(6, decimals));
   const s = (Math.abs(x) < 0.5 * 10 ** -d ? 0 : x).toFixed(d);
   return s.replace("-", "−");
