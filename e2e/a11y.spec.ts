@@ -139,6 +139,8 @@ for (const theme of THEMES) {
 
     // A control point: arrows move it, and the move is said.
     await tabTo("Control point 3");
+    // Point 3 is a joint: its focus message comes first (messages said close together are joined).
+    await expect(live(page)).toHaveText("Joint at t = 2: C1");
     await page.keyboard.press("ArrowRight");
     await check("after a move");
     await expect(live(page)).toHaveText("Control point 3 moved to (4.6, 5.0)");
