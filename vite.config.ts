@@ -34,12 +34,20 @@ function docsSite(): Plugin {
     },
     configureServer(server) {
       server.middlewares.use((req, res, next) => {
-        const path = decodeURIComponent((req.url ?? "/").split(/[?#]/)[0]!);
         const send = (type: string, body: string) => {
           res.setHeader("content-type", type);
           res.setHeader("cache-control", "no-store");
           res.end(body);
         };
+        let path: string;
+        try {
+          path = decodeURIComponent((req.url ?? "/").split(/[?#]/)[0]!);
+        } catch {
+          // A malformed escape (/docs/%E0): refused, as the static server does.
+          res.statusCode = 400;
+          send("text/plain; charset=utf-8", "bad request");
+          return;
+        }
         if (path === "/docs" || path === "/docs/") {
           res.statusCode = 302;
           res.setHeader("location", "/docs/index.html");
