@@ -14,11 +14,12 @@ const stop = () => {
   } catch {}
 };
 try {
+  let timer;
   await new Promise((ok, fail) => {
     server.stdout.on("data", (d) => String(d).includes(`${port}`) && ok());
     server.once("exit", () => fail(new Error("vite exited")));
-    setTimeout(() => fail(new Error("vite did not start")), 60_000);
-  });
+    timer = setTimeout(() => fail(new Error("vite did not start")), 60_000);
+  }).finally(() => clearTimeout(timer));
   const executablePath = process.env.CHROMIUM_PATH ?? "/usr/bin/chromium";
   const browser = await chromium.launch({ executablePath, args: ["--no-sandbox", "--disable-gpu"] });
   const page = await browser.newPage({ viewport: { width: 1280, height: 720 }, deviceScaleFactor: 1, colorScheme: "light" });
