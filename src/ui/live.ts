@@ -99,8 +99,8 @@ export function selectedJoints(store: Store, scene: Scene): readonly JointLabel[
 interface Joints {
   readonly ci: number;
   readonly family: string;
-  readonly ts: readonly number[];
-  readonly texts: readonly string[];
+  /** jointLabels' list, which is the same object while the curve is not rebuilt. */
+  readonly labels: readonly JointLabel[];
 }
 
 /**
@@ -125,7 +125,7 @@ export class SceneWatch {
   #read(scene: Scene): Joints | null {
     const labels = selectedJoints(this.#store, scene);
     if (!labels) return null;
-    return { ci: scene.selected, family: scene.curves[scene.selected]!.family, ts: labels.map((l) => l.t), texts: labels.map((l) => l.text) };
+    return { ci: scene.selected, family: scene.curves[scene.selected]!.family, labels };
   }
 
   /** Forgets the joints seen so far: a new scene (a preset, a link) is not an edit to report. */
@@ -154,10 +154,12 @@ export class SceneWatch {
     const now = this.#read(scene);
     const before = this.#joints;
     this.#joints = now;
-    if (!now || !before || now.ci !== before.ci || now.family !== before.family || now.ts.length !== before.ts.length) return;
+    // The same list (a frame of play, a selection) has nothing new to say.
+    if (!now || !before || now.labels === before.labels || now.ci !== before.ci || now.family !== before.family || now.labels.length !== before.labels.length) return;
     const changes: string[] = [];
-    for (let k = 0; k < now.ts.length; k++) {
-      if (now.texts[k] !== before.texts[k]) changes.push(`Joint at t = ${tText(now.ts[k]!)} changed from ${before.texts[k]} to ${now.texts[k]}`);
+    for (let k = 0; k < now.labels.length; k++) {
+      const a = before.labels[k]!, b = now.labels[k]!;
+      if (b.text !== a.text) changes.push(`Joint at t = ${tText(b.t)} changed from ${a.text} to ${b.text}`);
     }
     if (changes.length) this.#live.say(`${changes.join("; ")}.`, { key: "joints", delay: 250 });
   }
