@@ -167,7 +167,9 @@ export function basisMatrix(constraints: readonly Constraint[], mix?: Matrix): n
  */
 export function familyBasis(constraints: readonly Constraint[], mix?: Matrix): number[][] {
   const b = invert(rows(constraints), mix);
-  if (b === null) throw new RangeError(`the constraints ${constraints.map(constraintLabel).join(", ")} do not fix the polynomial`);
+  // (The families' constraint sets are independent, so this is a guard, kept cheap: the
+  // labels of constraintLabel would bring its checks into every program that uses a family.)
+  if (b === null) throw new RangeError(`the constraints ${JSON.stringify(constraints)} do not fix the polynomial`);
   return b;
 }
 
