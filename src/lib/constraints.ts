@@ -5,6 +5,7 @@
  */
 import type { Constraint, Matrix } from "./types.js";
 import { firstDependentRow, product, solve } from "./matrix.js";
+import { powerRow } from "./polynomial.js";
 import { MAX_DEGREE, bounded, describe, finite, integer, points } from "./validate.js";
 
 /** Thrown when a set of constraints does not fix the polynomial (C is singular). */
@@ -48,13 +49,6 @@ export function constraintLabel(c: Constraint): string {
 /** The digits of n as superscripts, for derivative orders above 3: 12 → "¹²". */
 function superscript(n: number): string {
   return String(n).replace(/\d/g, (c) => "⁰¹²³⁴⁵⁶⁷⁸⁹"[Number(c)]!);
-}
-
-/** k!/(k−d)!: the factor that the d-th derivative of u^k carries. */
-function fallingFactorial(k: number, d: number): number {
-  let f = 1;
-  for (let j = 0; j < d; j++) f *= k - j;
-  return f;
 }
 
 /** Checks one constraint, `what` naming it; returns its derivative order. */
@@ -102,14 +96,7 @@ export function constraintMatrix(constraints: readonly Constraint[]): number[][]
 
 /** The rows of C, for constraints already known to be well formed. */
 function rows(constraints: readonly Constraint[]): number[][] {
-  const size = constraints.length;
-  return constraints.map(({ u, derivative = 0 }) => {
-    const row = new Array<number>(size).fill(0);
-    for (let k = derivative; k < size; k++) {
-      row[k] = fallingFactorial(k, derivative) * (k === derivative ? 1 : u ** (k - derivative));
-    }
-    return row;
-  });
+  return constraints.map(({ u, derivative = 0 }) => powerRow(constraints.length, u, derivative));
 }
 
 /** C⁻¹ · mix (the identity when omitted), cleaned of rounding noise around 0; null when C is singular. */
@@ -192,10 +179,10 @@ export function blending(basis: Matrix, u: number, derivative = 0): number[] {
   const rows = basis.length;
   const cols = rows === 0 ? 0 : basis[0]!.length;
   const out = new Array<number>(cols).fill(0);
+  const w = powerRow(rows, u, derivative);
   for (let r = derivative; r < rows; r++) {
-    const w = fallingFactorial(r, derivative) * (r === derivative ? 1 : u ** (r - derivative));
     const br = basis[r]!;
-    for (let i = 0; i < cols; i++) out[i]! += w * br[i]!;
+    for (let i = 0; i < cols; i++) out[i]! += w[r]! * br[i]!;
   }
   return bounded(out, "blending(basis, u)");
 }

@@ -52,12 +52,6 @@ export interface CurveSpec {
   readonly linear?: (inputs: number[][]) => PolyCurve;
 }
 
-/** How far outside the domain a parameter may be and still count as rounding. */
-function slack(t0: number, t1: number): number {
-  return 1e-12 * Math.max(1, Math.abs(t0), Math.abs(t1));
-}
-
-/** n!/(n−m)!. */
 /**
  * The `order`-th (≤ n) derivatives in u of the n + 1 Bernstein polynomials of degree n at u: the
  * degree-(n − order) ones by the recurrence b_i ← (1 − u) b_i + u b_{i−1}, then `order` times
@@ -69,10 +63,16 @@ function bernsteinDerivatives(n: number, order: number, u: number): number[] {
   return b;
 }
 
-function falling(n: number, m: number): number {
+/** n!/(n−m)!: the factor that the m-th derivative of uⁿ carries. */
+export function falling(n: number, m: number): number {
   let f = 1;
   for (let j = 0; j < m; j++) f *= n - j;
   return f;
+}
+
+/** The d-th derivative of the power row [1 u … u^(size−1)] at u. */
+export function powerRow(size: number, u: number, d: number): number[] {
+  return Array.from({ length: size }, (_, k) => (k < d ? 0 : falling(k, d) * u ** (k - d)));
 }
 
 /**
@@ -97,12 +97,12 @@ export class PolyCurve implements Curve {
   /** @internal */
   readonly pieces: readonly PieceSpec[];
   readonly #linear: CurveSpec["linear"];
-  #weightTable: Float64Array | null = null;
+  #table: Float64Array | null = null;
   readonly #scratch: Float64Array | null;
 
   constructor(spec: CurveSpec) {
     const { pieces, degree, dimension } = spec;
-    if (pieces.length === 0) throw new RangeError("a curve needs at least one non-empty segment");
+    if (pieces.length === 0) throw new RangeError("a curve needs a non-empty segment");
     const n = pieces.length;
     const rows = degree + 1;
     const breaks = new Float64Array(n + 1);
@@ -110,8 +110,8 @@ export class PolyCurve implements Curve {
     for (let s = 0; s < n; s++) {
       const p = pieces[s]!;
       breaks[s] = p.t0;
-      if (!(p.t1 - p.t0 > 0 && p.t1 - p.t0 < Infinity)) throw new RangeError(`segment ${s} is empty or unbounded: [${p.t0}, ${p.t1}]`);
-      if (s > 0 && p.t0 !== pieces[s - 1]!.t1) throw new RangeError(`segment ${s} does not start where segment ${s - 1} ends`);
+      if (!(p.t1 - p.t0 > 0 && p.t1 - p.t0 < Infinity)) throw new RangeError(`segment ${s} [${p.t0}, ${p.t1}] is empty or unbounded`);
+      if (s > 0 && p.t0 !== pieces[s - 1]!.t1) throw new RangeError(`segment ${s} does not start where ${s - 1} ends`);
       const { basis, controls } = p;
       const k = controls.length;
       for (let r = 0; r < rows; r++) {
@@ -131,7 +131,7 @@ export class PolyCurve implements Curve {
     for (let s = 0, o = 0; s < n; s++) {
       let sum = 0;
       for (const e = o + rows * dimension; o < e; o++) sum += Math.abs(coef[o]!);
-      if (!(sum < Infinity)) throw new RangeError("the curve's coefficients are not finite; the inputs are too large");
+      if (!(sum < Infinity)) throw new RangeError("the curve's coefficients are not finite (inputs too large)");
     }
     let bern: Float64Array | null = null;
     if (degree > BERNSTEIN_ABOVE && pieces.every((p) => p.bezier && p.bezier.length === rows)) {
@@ -170,7 +170,8 @@ export class PolyCurve implements Curve {
     finite(t, "t");
     const lo = b[0]!, hi = b[n]!;
     if (t < lo || t > hi) {
-      const eps = slack(lo, hi);
+      // Outside by rounding only: accepted (and clamped by local).
+      const eps = 1e-12 * Math.max(1, Math.abs(lo), Math.abs(hi));
       if (t < lo - eps || t > hi + eps) {
         throw new RangeError(`t = ${t} is outside the curve's domain [${lo}, ${hi}]`);
       }
@@ -313,9 +314,7 @@ export class PolyCurve implements Curve {
     // (Above the degree every derivative is 0, which the power row gives.)
     const bern = p.inputIds && this.bern && derivative <= this.degree;
     const rows = this.degree + 1;
-    const row = bern
-      ? bernsteinDerivatives(this.degree, derivative, u)
-      : Array.from({ length: rows }, (_, r) => (r < derivative ? 0 : falling(r, derivative) * u ** (r - derivative)));
+    const row = bern ? bernsteinDerivatives(this.degree, derivative, u) : powerRow(rows, u, derivative);
     if (p.inputIds) {
       const m = bern ? p.bezierMix : p.basis;
       p.controls.forEach((_, a) => {
@@ -327,7 +326,7 @@ export class PolyCurve implements Curve {
     }
     // Global families: the coefficient of u^r for input j on every segment, from the same
     // construction run on the unit inputs e_j (the curve is linear in its inputs).
-    const table = this.weightTable();
+    const table = this.#weightTable();
     const N = this.controlCount;
     for (let j = 0; j < N; j++) {
       const v = row.reduce((v, x, r) => v + x * table[(s * rows + r) * N + j]!, 0);
@@ -336,8 +335,8 @@ export class PolyCurve implements Curve {
     return bounded(out, "weights(t, derivative)");
   }
 
-  private weightTable(): Float64Array {
-    if (this.#weightTable) return this.#weightTable;
+  #weightTable(): Float64Array {
+    if (this.#table) return this.#table;
     // An N × N table: refused for N beyond 1024 rather than allocated.
     const N = integer(this.controlCount, "weights(t): the curve's number of inputs", 0, 1024);
     const units = Array.from({ length: N }, (_, j) => {
@@ -348,7 +347,7 @@ export class PolyCurve implements Curve {
     // Inputs of dimension N: coordinate j of the rebuilt curve is the weight of input j.
     // A private cache (private fields are outside Object.freeze): the curve's values never change.
     const rebuilt = this.#linear!(units);
-    this.#weightTable = rebuilt.coef;
+    this.#table = rebuilt.coef;
     return rebuilt.coef;
   }
 }
@@ -365,7 +364,7 @@ export function toPolyCurve(curve: Curve): PolyCurve {
   let p = adopted.get(curve);
   if (p) return p;
   if (typeof curve !== "object" || curve === null || typeof curve.segmentAt !== "function" || !Array.isArray(curve.joints)) {
-    throw new TypeError("expected a Curve (an object with domain, joints and segmentAt)");
+    throw new TypeError("expected a Curve (with joints and segmentAt)");
   }
   const pieces: PieceSpec[] = [];
   let degree = 0;

@@ -8,12 +8,8 @@ import type { Point } from "./types.js";
 
 /** Checks that `x` is a finite number; `what` names it in the message. */
 export function finite(x: unknown, what: string): number {
-  if (typeof x !== "number") {
-    throw new TypeError(`${what} must be a number, got ${describe(x)}`);
-  }
-  if (!Number.isFinite(x)) {
-    throw new TypeError(`${what} must be a finite number, got ${x}`);
-  }
+  if (typeof x !== "number") throw new TypeError(`${what} must be a number, got ${describe(x)}`);
+  if (!Number.isFinite(x)) throw new TypeError(`${what} must be a finite number, got ${x}`);
   return x;
 }
 
@@ -43,7 +39,7 @@ const ok = (x: any): boolean => (x.every ? x.every(ok) : Number.isFinite(x));
  * that names the call and its arguments (`what`, e.g. "multiply(a, b)") otherwise.
  */
 export function bounded<T>(x: T, what: string): T {
-  if (!ok(x)) throw new RangeError(`${what}: the result is not finite (the numbers are too large)`);
+  if (!ok(x)) throw new RangeError(`${what}: the result is not finite (too large)`);
   return x;
 }
 
@@ -53,9 +49,7 @@ export function bounded<T>(x: T, what: string): T {
  * change an immutable curve.
  */
 export function points(value: unknown, what: string, min: number, family: string): number[][] {
-  if (!Array.isArray(value)) {
-    throw new TypeError(`${what} must be an array of points, got ${describe(value)}`);
-  }
+  if (!Array.isArray(value)) throw new TypeError(`${what} must be an array of points, got ${describe(value)}`);
   if (value.length < min) {
     throw new RangeError(
       `${family} needs at least ${min} point${min === 1 ? "" : "s"}, got ${value.length}`,
@@ -72,9 +66,7 @@ export function points(value: unknown, what: string, min: number, family: string
       dim = p.length;
       if (dim === 0) throw new TypeError(`${what}[0] has no coordinates`);
     } else if (p.length !== dim) {
-      throw new TypeError(
-        `${what}[${i}] has ${p.length} coordinates but ${what}[0] has ${dim}; all points need the same dimension`,
-      );
+      throw new TypeError(`${what}[${i}] has ${p.length} coordinates but ${what}[0] has ${dim}`);
     }
     const q = new Array<number>(dim);
     for (let c = 0; c < dim; c++) q[c] = finite(p[c], `${what}[${i}][${c}]`);
@@ -86,9 +78,7 @@ export function points(value: unknown, what: string, min: number, family: string
 /** Checks a vector of a given dimension. */
 export function vector(value: unknown, what: string, dim: number): number[] {
   if (!Array.isArray(value)) throw new TypeError(`${what} must be an array, got ${describe(value)}`);
-  if (value.length !== dim) {
-    throw new TypeError(`${what} must have ${dim} coordinates like the points, got ${value.length}`);
-  }
+  if (value.length !== dim) throw new TypeError(`${what} must have ${dim} coordinates, got ${value.length}`);
   return value.map((x, c) => finite(x, `${what}[${c}]`));
 }
 
@@ -135,7 +125,7 @@ export function perVertex(value: unknown, what: string, count: number, fallback:
 export function oneOf<T extends string>(value: unknown, what: string, allowed: readonly T[], fallback: T): T {
   if (value === undefined) return fallback;
   if (typeof value === "string" && (allowed as readonly string[]).includes(value)) return value as T;
-  throw new RangeError(`${what} must be one of ${allowed.map((a) => `'${a}'`).join(", ")}, got ${describe(value)}`);
+  throw new RangeError(`${what} must be one of '${allowed.join("', '")}', got ${describe(value)}`);
 }
 
 export function describe(x: unknown): string {
