@@ -92,7 +92,7 @@ export function solve(a: Matrix, b: Matrix): number[][] | null {
   const w: number[][] = [];
   for (let i = 0; i < n; i++) {
     const ai = a[i]!;
-    if (ai.length !== n) throw new RangeError(`solve: row ${i} has ${ai.length} entries, not ${n} (the matrix must be square)`);
+    if (ai.length !== n) throw new RangeError(`a must be square: row ${i} has ${ai.length} entries, not ${n}`);
     let scale = 0;
     for (let j = 0; j < n; j++) scale = Math.max(scale, Math.abs(ai[j]!));
     if (scale === 0) return null;

@@ -259,31 +259,15 @@ export class PolyCurve implements Curve {
     for (let c = 0; c < dim; c++) {
       for (let i = 0; i <= n; i++) w[i] = bern[base + i * dim + c]!;
       for (let d = 0; d < m; d++) for (let i = 0; i < n - d; i++) w[i] = w[i + 1]! - w[i]!;
-      let acc: number;
-      if (u <= 0.5) {
-        const r = u / v;
-        let binom = 1;
-        acc = w[0]!;
-        let rp = 1;
-        for (let i = 1; i <= k; i++) {
-          binom = (binom * (k - i + 1)) / i;
-          rp *= r;
-          acc += binom * rp * w[i]!;
-        }
-        acc *= v ** k;
-      } else {
-        const r = v / u;
-        let binom = 1;
-        acc = w[k]!;
-        let rp = 1;
-        for (let i = 1; i <= k; i++) {
-          binom = (binom * (k - i + 1)) / i;
-          rp *= r;
-          acc += binom * rp * w[k - i]!;
-        }
-        acc *= u ** k;
+      // Up to the middle, powers of r = u/(1 − u) from w[0]; beyond it, of (1 − u)/u from w[k].
+      const low = u <= 0.5, r = low ? u / v : v / u;
+      let binom = 1, rp = 1, acc = w[low ? 0 : k]!;
+      for (let i = 1; i <= k; i++) {
+        binom = (binom * (k - i + 1)) / i;
+        rp *= r;
+        acc += binom * rp * w[low ? i : k - i]!;
       }
-      out[offset + c] = factor * acc;
+      out[offset + c] = factor * (acc * (low ? v : u) ** k);
     }
     return out;
   }

@@ -23,7 +23,7 @@ export function sample(curve: Curve, perSegment: number, out?: Float64Array): Fl
   const dim = c.dimension, deg = c.degree, nseg = c.segments;
   // At most MAX_COUNT numbers in all.
   integer(perSegment, "perSegment", 1, Math.floor((MAX_COUNT / dim - 1) / nseg));
-  const res = buffer(out, (nseg * perSegment + 1) * dim, `${nseg} segments × ${perSegment} + 1 points of dimension ${dim}`);
+  const res = buffer(out, (nseg * perSegment + 1) * dim, `${nseg * perSegment + 1} points of dimension ${dim}`);
   // u = j·step rather than j/perSegment: the same to within an ulp, and a multiplication is
   // several times cheaper than a division in a loop this short.
   const step = 1 / perSegment;
@@ -47,19 +47,10 @@ export function sample(curve: Curve, perSegment: number, out?: Float64Array): Fl
     res[o] = coef[b + 1]! + coef[b + 3]! + coef[b + 5]! + coef[b + 7]!;
     return res;
   }
-  let o = 0;
   if (c.bern) return sampleBernstein(c, perSegment, res);
-  for (let s = 0; s < nseg; s++) {
-    const base = s * stride;
-    for (let j = 0; j < perSegment; j++) {
-      const u = j * step;
-      for (let k = 0; k < dim; k++) {
-        let v = coef[base + deg * dim + k]!;
-        for (let r = deg - 1; r >= 0; r--) v = v * u + coef[base + r * dim + k]!;
-        res[o++] = v;
-      }
-    }
-  }
+  // Every other case: Horner's rule, as evalLocal writes it.
+  let o = 0;
+  for (let s = 0; s < nseg; s++) for (let j = 0; j < perSegment; j++, o += dim) c.evalLocal(s, j * step, 0, res, o);
   const base = (nseg - 1) * stride;
   for (let k = 0; k < dim; k++) {
     let v = 0;

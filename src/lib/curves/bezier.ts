@@ -70,7 +70,7 @@ export function bezierBasis(degree: number): number[][] {
     b = familyBasis(constraints, mix).map((row) =>
       row.map((x) => {
         const r = Math.round(x);
-        if (Math.abs(r - x) > 1e-9 * Math.max(1, Math.abs(x))) throw new RangeError(`Bézier basis of degree ${degree}: entry ${x} is not an integer`);
+        if (Math.abs(r - x) > 1e-9 * Math.max(1, Math.abs(x))) throw new RangeError(`bezierBasis(${degree}): entry ${x} is not an integer`);
         return r;
       }),
     );
@@ -134,7 +134,7 @@ export function bezierSpline(points: readonly Point[], degree = 3): PolyCurve {
   const pts = checkPoints(points, "points", degree + 1, `a piecewise Bézier curve of degree ${degree}`);
   if ((pts.length - 1) % degree !== 0) {
     throw new RangeError(
-      `a piecewise Bézier curve of degree ${degree} needs ${degree}·m + 1 points (${degree + 1}, ${2 * degree + 1}, …), got ${pts.length}`,
+      `a piecewise Bézier curve of degree ${degree} needs ${degree}·m + 1 points, got ${pts.length}`,
     );
   }
   return new PolyCurve({

@@ -134,7 +134,7 @@ export function spanBasis(knots: readonly number[], order: number, j: number): n
   // The entries are finite unless the span is near the underflow limit (knots ~1e-160 apart
   // next to 0), where h^k underflows while the derivatives overflow.
   if (!mix.every((row) => row.every(Number.isFinite))) {
-    throw new RangeError(`the knot span [${knots[j]}, ${knots[j + 1]}] is too short to evaluate (width ${h})`);
+    throw new RangeError(`the knot span [${knots[j]}, ${knots[j + 1]}] is too short to evaluate`);
   }
   return familyBasis(taylorConstraints(p), mix);
 }
@@ -167,9 +167,7 @@ export function bspline(points: readonly Point[], options: BSplineOptions): Poly
   const n = pts.length;
   const knots = checkKnots(options.knots, n + d);
   if (!(knots[d - 1]! < knots[n]!)) {
-    throw new RangeError(
-      `the knot vector leaves no parameter range: the domain [knots[${d - 1}], knots[${n}]] = [${knots[d - 1]}, ${knots[n]}] is empty`,
-    );
+    throw new RangeError(`the knot vector leaves no parameter range: the domain [${knots[d - 1]}, ${knots[n]}] is empty`);
   }
   return new PolyCurve({ pieces: spanPieces(pts, d, knots, n), degree: d - 1, dimension: pts[0]!.length, controlCount: n });
 }
@@ -238,9 +236,18 @@ function spanPieces(pts: readonly (readonly number[])[], d: number, knots: reado
  * equal to t it is f(t).
  */
 function blossom(ctrl: readonly (readonly number[])[], knots: readonly number[], d: number, j: number, args: readonly number[]): number[] {
+  return deBoorLevels(ctrl, knots, d, j, (r) => args[r - 1]!).pop()![0]!;
+}
+
+/**
+ * De Boor's triangle on span j from its d controls: level r blends neighbours of level r − 1
+ * at the parameter `at(r)`. Level 0 is a copy of the controls.
+ */
+function deBoorLevels(ctrl: readonly (readonly number[])[], knots: readonly number[], d: number, j: number, at: (r: number) => number): number[][][] {
   let cur = ctrl.map((q) => q.slice());
+  const levels = [cur];
   for (let r = 1; r < d; r++) {
-    const t = args[r - 1]!;
+    const t = at(r);
     const next: number[][] = [];
     for (let q = r; q < d; q++) {
       const i = j - d + 1 + q;
@@ -248,9 +255,9 @@ function blossom(ctrl: readonly (readonly number[])[], knots: readonly number[],
       const a = den === 0 ? 0 : (t - knots[i]!) / den;
       next.push(cur[q - r]!.map((x, c) => (1 - a) * x + a * cur[q - r + 1]![c]!));
     }
-    cur = next;
+    levels.push((cur = next));
   }
-  return cur[0]!;
+  return levels;
 }
 
 /**
@@ -292,7 +299,7 @@ export function bsplineBasis(knots: readonly number[], order: number, i: number,
   const m = k.length;
   if (m < d + 1) throw new RangeError(`an order-${d} basis function needs at least ${d + 1} knots, got ${m}`);
   integer(i, "i", 0);
-  if (i > m - d - 1) throw new RangeError(`i must be at most ${m - d - 1} (knots.length − order − 1), got ${i}`);
+  if (i > m - d - 1) throw new RangeError(`i must be at most ${m - d - 1}, got ${i}`);
   finite(t, "t");
   if (t < k[0]! || t > k[m - 1]! || !(k[0]! < k[m - 1]!)) return 0;
   // The span of order-1 functions that holds t: half-open, except at the last knot, where
@@ -335,25 +342,8 @@ export function deBoor(points: readonly Point[], options: BSplineOptions, t: num
   const curve = bspline(points, options); // validates, and gives the domain check
   curve.locate(t);
   const d = options.order;
-  const pts = points.map((p) => p.slice());
-  const k = options.knots;
-  const n = pts.length;
-  const span = findSpan(k, t, d - 1, n - 1);
-  let cur = Array.from({ length: d }, (_, r) => pts[span - d + 1 + r]!);
-  const levels: number[][][] = [cur];
-  for (let r = 1; r < d; r++) {
-    const next: number[][] = [];
-    for (let q = r; q < d; q++) {
-      const i = span - d + 1 + q;
-      const den = k[i + d - r]! - k[i]!;
-      const a = den === 0 ? 0 : (t - k[i]!) / den;
-      const P = cur[q - r]!, Q = cur[q - r + 1]!;
-      next.push(P.map((x, c) => (1 - a) * x + a * Q[c]!));
-    }
-    levels.push(next);
-    cur = next;
-  }
-  return { span, levels };
+  const span = findSpan(options.knots, t, d - 1, points.length - 1);
+  return { span, levels: deBoorLevels(points.slice(span - d + 1, span + 1), options.knots, d, span, () => t) };
 }
 
 /**
@@ -381,7 +371,7 @@ export function insertKnot(
   let k = options.knots.slice();
   const mult = k.filter((x) => x === t).length;
   if (mult + times > d) {
-    throw new RangeError(`knot ${t} already has multiplicity ${mult}; inserting it ${times} more time(s) would exceed the order ${d}`);
+    throw new RangeError(`knot ${t} has multiplicity ${mult}; ${times} more would exceed the order ${d}`);
   }
   for (let step = 0; step < times; step++) {
     const n = pts.length;

@@ -153,7 +153,7 @@ export function tangentSpline(setup: TangentSplineSetup): PolyCurve {
     });
   }
   if (pieces.length === 0) {
-    throw new RangeError(`${setup.family}: all points coincide, so the curve has no extent to parameterize`);
+    throw new RangeError(`${setup.family}: all points coincide`);
   }
   return new PolyCurve({ pieces, degree: 3, dimension: pts[0]!.length, controlCount: n });
 }
