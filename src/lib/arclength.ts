@@ -5,7 +5,7 @@
  * of lengths.ts (adaptive Gauss–Legendre, cut at cusps), which are memoized per curve value.
  */
 import type { Curve } from "./types.js";
-import { PolyCurve, toPolyCurve } from "./polynomial.js";
+import { PolyCurve, bisect, toPolyCurve } from "./polynomial.js";
 import { SegmentLengths } from "./lengths.js";
 import { buffer, finite, integer } from "./validate.js";
 
@@ -73,18 +73,12 @@ export function parameterAtLength(curve: Curve, s: number): number {
 /** The segment whose cumulative-length range holds s (the last one for s = total). */
 function segmentOfLength(cum: ArrayLike<number>, s: number): number {
   const n = cum.length - 1;
-  let a = 0, z = n; // cum[a] <= s < cum[z]
   if (s >= cum[n]!) {
     let k = n - 1;
     while (k > 0 && cum[k]! >= cum[n]!) k--; // skip trailing zero-length segments
     return k;
   }
-  while (z - a > 1) {
-    const m = (a + z) >> 1;
-    if (cum[m]! <= s) a = m;
-    else z = m;
-  }
-  return a;
+  return bisect(cum, s, 0, n);
 }
 
 /**

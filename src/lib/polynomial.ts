@@ -63,6 +63,16 @@ function bernsteinDerivatives(n: number, order: number, u: number): number[] {
   return b;
 }
 
+/** The largest k in [lo, hi) with a[k] ≤ x, for an ascending `a` with a[lo] ≤ x < a[hi]. */
+export function bisect(a: ArrayLike<number>, x: number, lo: number, hi: number): number {
+  while (hi - lo > 1) {
+    const m = (lo + hi) >> 1;
+    if (a[m]! <= x) lo = m;
+    else hi = m;
+  }
+  return lo;
+}
+
 /** n!/(n−m)!: the factor that the m-th derivative of uⁿ carries. */
 export function falling(n: number, m: number): number {
   let f = 1;
@@ -178,13 +188,7 @@ export class PolyCurve implements Curve {
     }
     if (t >= b[n - 1]!) return n - 1;
     if (t < b[1]!) return 0;
-    let a = 1, z = n - 1; // invariant: b[a] <= t < b[z]
-    while (z - a > 1) {
-      const m = (a + z) >> 1;
-      if (t >= b[m]!) a = m;
-      else z = m;
-    }
-    return a;
+    return bisect(b, t, 1, n - 1);
   }
 
   /** Local parameter of t in segment s (clamped into [0, 1] to absorb rounding). */

@@ -14,17 +14,13 @@ export function solveTridiagonal(a: readonly number[], b: readonly number[], c: 
   const cols = rhs[0]!.length;
   const cp = new Array<number>(n);
   const x = rhs.map((r) => r.slice());
-  // 1. Forward sweep: eliminate the sub-diagonal.
-  let denom = b[0]!;
-  if (denom === 0) throw new RangeError("the spline's end conditions leave its tangents undetermined");
-  cp[0] = c[0]! / denom;
-  for (let k = 0; k < cols; k++) x[0]![k]! /= denom;
-  for (let i = 1; i < n; i++) {
-    denom = b[i]! - a[i]! * cp[i - 1]!;
+  // 1. Forward sweep: eliminate the sub-diagonal (row 0 has none).
+  for (let i = 0; i < n; i++) {
+    const denom = i ? b[i]! - a[i]! * cp[i - 1]! : b[0]!;
     if (denom === 0) throw new RangeError("the spline's end conditions leave its tangents undetermined");
     cp[i] = i < n - 1 ? c[i]! / denom : 0;
     const xi = x[i]!, xp = x[i - 1]!;
-    for (let k = 0; k < cols; k++) xi[k] = (xi[k]! - a[i]! * xp[k]!) / denom;
+    for (let k = 0; k < cols; k++) xi[k] = (i ? xi[k]! - a[i]! * xp[k]! : xi[k]!) / denom;
   }
   // 2. Back substitution.
   for (let i = n - 2; i >= 0; i--) {

@@ -9,7 +9,7 @@
  */
 import type { Point } from "../types.js";
 import { familyBasis, taylorConstraints } from "../constraints.js";
-import { BERNSTEIN_ABOVE, PolyCurve, type PieceSpec } from "../polynomial.js";
+import { BERNSTEIN_ABOVE, PolyCurve, bisect, type PieceSpec } from "../polynomial.js";
 import { describe, finite, integer, points as checkPoints } from "../validate.js";
 
 /**
@@ -41,14 +41,8 @@ function findSpan(knots: readonly number[], t: number, lo: number, hi: number): 
   let last = hi;
   while (last > lo && !(knots[last]! < knots[last + 1]!)) last--;
   if (t >= knots[last + 1]!) return last;
-  let a = lo, z = last + 1; // knots[a] <= t < knots[z]
-  if (t < knots[a]!) return a;
-  while (z - a > 1) {
-    const m = (a + z) >> 1;
-    if (knots[m]! <= t) a = m;
-    else z = m;
-  }
-  return a;
+  if (t < knots[lo]!) return lo;
+  return bisect(knots, t, lo, last + 1); // knots[lo] <= t < knots[last + 1]
 }
 
 /**
