@@ -4,18 +4,18 @@
  * its segments with these three functions.
  */
 import type { Constraint, Matrix } from "./types.js";
-import { firstDependentRow, product, solve } from "./matrix.js";
+import { eye, firstDependentRow, product, solve } from "./matrix.js";
 import { powerRow } from "./polynomial.js";
 import { MAX_DEGREE, bounded, describe, finite, integer, points } from "./validate.js";
 
 /** Thrown when a set of constraints does not fix the polynomial (C is singular). */
 export class SingularConstraintsError extends Error {
   /** Index of the first constraint that depends on earlier ones. */
-  readonly dependent: number;
+  declare readonly dependent: number;
   /** The earlier constraints it is a combination of. */
-  readonly on: readonly number[];
+  declare readonly on: readonly number[];
   /** `row[dependent] = Σ coefficients[k] · row[on[k]]` of C. */
-  readonly coefficients: readonly number[];
+  declare readonly coefficients: readonly number[];
 
   constructor(constraints: readonly Constraint[], dependent: number, on: number[], coefficients: number[]) {
     const name = (i: number) => `${i} (${constraintLabel(constraints[i]!)})`;
@@ -25,10 +25,10 @@ export class SingularConstraintsError extends Error {
         : `it follows from constraint${on.length > 1 ? "s" : ""} ${on.map(name).join(", ")}` +
           `: row ${dependent} = ${on.map((j, k) => `${formatCoefficient(coefficients[k]!)}·row ${j}`).join(" + ")}`;
     super(`Singular constraints: constraint ${name(dependent)} does not add information; ${rhs}.`);
-    this.name = "SingularConstraintsError";
     this.dependent = dependent;
     this.on = on;
     this.coefficients = coefficients;
+    this.name = "SingularConstraintsError";
   }
 }
 
@@ -99,7 +99,7 @@ function rows(constraints: readonly Constraint[]): number[][] {
 
 /** C⁻¹ · mix (the identity when omitted), cleaned of rounding noise around 0; null when C is singular. */
 function invert(c: number[][], mix: Matrix | undefined): number[][] | null {
-  const b = solve(c, mix ?? c.map((_, i) => c.map((__, j) => (i === j ? 1 : 0))));
+  const b = solve(c, mix ?? eye(c.length));
   return b && b.map((row) => row.map(cleanZero));
 }
 

@@ -43,13 +43,13 @@ let trusted = false;
 /** Per-curve lengths: segment by segment, local u ∈ [0, 1]. */
 export class SegmentLengths {
   /** cumulative[k]: the length of segments 0 … k − 1; cumulative[segments]: the total; in `unit`s. */
-  readonly cumulative: number[];
+  declare readonly cumulative: number[];
   /**
    * The unit of every length here: 1, or for coefficients beyond 2^±300 the power of two
    * nearest them, by which the curve is scaled (exactly) before it is measured, so that the
    * squares in the speed neither overflow (1e300) nor underflow (1e-300).
    */
-  readonly unit: number;
+  declare readonly unit: number;
   readonly #c: PolyCurve;
   /**
    * Planar segments of degree ≤ 3 in the power basis, whose rule is written out: the

@@ -15,14 +15,16 @@ const rowsOf = (a: unknown, what: string) => points(a, what, 0, what);
  * @throws {RangeError} when `n` is negative or above 4096
  */
 export function identity(n: number): number[][] {
-  integer(n, "n", 0, 4096);
-  const m: number[][] = [];
-  for (let i = 0; i < n; i++) {
+  return eye(integer(n, "n", 0, 4096));
+}
+
+/** The n × n identity, unchecked (the library's own sizes). @internal */
+export function eye(n: number): number[][] {
+  return Array.from({ length: n }, (_, i) => {
     const row = new Array<number>(n).fill(0);
     row[i] = 1;
-    m.push(row);
-  }
-  return m;
+    return row;
+  });
 }
 
 /**

@@ -5,6 +5,7 @@
  * rule over a Float64Array.
  */
 import type { Curve, Segment } from "./types.js";
+import { eye } from "./matrix.js";
 import { bounded, finite, integer, points } from "./validate.js";
 
 /** One segment as a family describes it. */
@@ -93,19 +94,21 @@ export function powerRow(size: number, u: number, d: number): number[] {
  *   follow one another, or the coefficients overflow to infinity
  */
 export class PolyCurve implements Curve {
-  readonly domain: readonly [number, number];
-  readonly joints: readonly number[];
-  readonly degree: number;
-  readonly dimension: number;
-  readonly controlCount: number;
+  // Declared only (the constructor sets every one, in this order), so that no field
+  // initialisers are emitted.
+  declare readonly domain: readonly [number, number];
+  declare readonly joints: readonly number[];
+  declare readonly degree: number;
+  declare readonly dimension: number;
+  declare readonly controlCount: number;
   /** @internal Segment boundaries, `segments + 1` increasing values. */
-  readonly breaks: Float64Array;
+  declare readonly breaks: Float64Array;
   /** @internal Power coefficients, `coef[((s·(degree+1)) + r)·dimension + c]`. */
-  readonly coef: Float64Array;
+  declare readonly coef: Float64Array;
   /** @internal Bernstein control points, same layout as coef, or null (see BERNSTEIN_ABOVE). */
-  readonly bern: Float64Array | null;
+  declare readonly bern: Float64Array | null;
   /** @internal */
-  readonly pieces: readonly PieceSpec[];
+  declare readonly pieces: readonly PieceSpec[];
   readonly #linear: CurveSpec["linear"];
   #table: Float64Array | null = null;
   readonly #scratch: Float64Array | null;
@@ -151,17 +154,17 @@ export class PolyCurve implements Curve {
         for (let r = 0; r < rows; r++) for (let c = 0; c < dimension; c++) bern[(s * rows + r) * dimension + c] = bz[r]![c]!;
       }
     }
-    this.bern = bern;
     this.#scratch = bern ? new Float64Array(rows) : null;
-    this.breaks = breaks;
-    this.coef = coef;
-    this.pieces = pieces;
-    this.degree = degree;
-    this.dimension = dimension;
-    this.controlCount = spec.controlCount;
     this.#linear = spec.linear;
     this.domain = Object.freeze([breaks[0]!, breaks[n]!] as [number, number]);
     this.joints = Object.freeze(Array.from(breaks));
+    this.degree = degree;
+    this.dimension = dimension;
+    this.controlCount = spec.controlCount;
+    this.breaks = breaks;
+    this.coef = coef;
+    this.bern = bern;
+    this.pieces = pieces;
     Object.freeze(this);
   }
 
@@ -327,14 +330,10 @@ export class PolyCurve implements Curve {
     if (this.#table) return this.#table;
     // An N × N table: refused for N beyond 1024 rather than allocated.
     const N = integer(this.controlCount, "weights(t): the curve's number of inputs", 0, 1024);
-    const units = Array.from({ length: N }, (_, j) => {
-      const e = new Array<number>(N).fill(0);
-      e[j] = 1;
-      return e;
-    });
-    // Inputs of dimension N: coordinate j of the rebuilt curve is the weight of input j.
-    // A private cache (private fields are outside Object.freeze): the curve's values never change.
-    const rebuilt = this.#linear!(units);
+    // Inputs of dimension N, the unit vectors: coordinate j of the rebuilt curve is the weight
+    // of input j. A private cache (private fields are outside Object.freeze): the curve's
+    // values never change.
+    const rebuilt = this.#linear!(eye(N));
     this.#table = rebuilt.coef;
     return rebuilt.coef;
   }

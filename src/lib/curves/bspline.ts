@@ -10,6 +10,7 @@
 import type { Point } from "../types.js";
 import { familyBasis, taylorConstraints } from "../constraints.js";
 import { BERNSTEIN_ABOVE, PolyCurve, bisect, type PieceSpec } from "../polynomial.js";
+import { eye } from "../matrix.js";
 import { describe, finite, integer, points as checkPoints } from "../validate.js";
 
 /**
@@ -212,7 +213,7 @@ function spanPieces(pts: readonly (readonly number[])[], d: number, knots: reado
     if (d - 1 > BERNSTEIN_ABOVE) {
       const p = d - 1;
       // The blossom is linear in the controls: run on unit vectors it gives the weights.
-      const units = controls.map((_, a) => controls.map((__, b) => (a === b ? 1 : 0)));
+      const units = eye(d);
       let mix = mixes.get(basis);
       if (!mix) mixes.set(basis, (mix = Array.from({ length: d }, (_, i) => blossom(units, knots, d, j, [...new Array<number>(p - i).fill(knots[j]!), ...new Array<number>(i).fill(knots[j + 1]!)]))));
       const bez = mix.map((row) => controls[0]!.map((_, c) => row.reduce((acc, w, a) => acc + w * controls[a]![c]!, 0)));
