@@ -131,31 +131,17 @@ function sampleBernstein(c: PolyCurve, perSegment: number, res: Float64Array): F
   return res;
 }
 
-/** The cubic Bézier control points (x, y only) of segment s on [u0, u1], from its power form. */
-function cubicOf(c: PolyCurve, s: number, u0: number, u1: number, out: number[]): number[] {
-  // Reparameterize v ∈ [0, 1] ↦ u = u0 + (u1 − u0)v, then b0 = a0, b1 = a0 + a1/3,
-  // b2 = a0 + 2a1/3 + a2/3, b3 = a0 + a1 + a2 + a3 (the inverse of the cubic Bernstein matrix).
-  const dim = c.dimension, deg = c.degree;
-  const h = u1 - u0;
+/** The cubic Bézier control points (x, y only) of segment s (degree ≤ 3), from its power form. */
+function cubicOf(c: PolyCurve, s: number, out: number[]): number[] {
+  // b0 = a0, b1 = a0 + a1/3, b2 = a0 + 2a1/3 + a2/3, b3 = a0 + a1 + a2 + a3 (the inverse of the
+  // cubic Bernstein matrix), with a_r = f^(r)(0)/r!, the Taylor coefficients at u = 0.
+  const d = [0, 1, 2, 3].map((r) => (r > c.degree ? null : c.evalLocal(s, 0, r, new Array<number>(c.dimension))));
   for (let k = 0; k < 2; k++) {
-    const a = [0, 0, 0, 0];
-    // Taylor coefficients at u0, scaled by h^r: a_r = f^(r)(u0) h^r / r!
-    const base = s * (deg + 1) * dim;
-    for (let r = 0; r <= Math.min(deg, 3); r++) {
-      let v = 0;
-      for (let q = deg; q >= r; q--) {
-        let f = 1;
-        for (let j = 0; j < r; j++) f *= q - j;
-        v = v * u0 + f * c.coef[base + q * dim + k]!;
-      }
-      let fact = 1;
-      for (let j = 2; j <= r; j++) fact *= j;
-      a[r] = (v * h ** r) / fact;
-    }
-    out[k] = a[0]!;
-    out[2 + k] = a[0]! + a[1]! / 3;
-    out[4 + k] = a[0]! + (2 * a[1]!) / 3 + a[2]! / 3;
-    out[6 + k] = a[0]! + a[1]! + a[2]! + a[3]!;
+    const [a0, a1, a2, a3] = d.map((v, r) => (v ? v[k]! / (r === 3 ? 6 : r || 1) : 0)) as [number, number, number, number];
+    out[k] = a0;
+    out[2 + k] = a0 + a1 / 3;
+    out[4 + k] = a0 + (2 * a1) / 3 + a2 / 3;
+    out[6 + k] = a0 + a1 + a2 + a3;
   }
   return out;
 }
@@ -199,7 +185,7 @@ export function drawPath(curve: Curve, sink: PathSink, options: DrawOptions = {}
   };
   for (let s = 0; s < c.segments; s++) {
     if (deg <= 3) {
-      cubicOf(c, s, 0, 1, b);
+      cubicOf(c, s, b);
       start(b[0]!, b[1]!);
       if (deg === 0) sink.lineTo(b[0]!, b[1]!);
       else if (deg === 1) sink.lineTo(b[6]!, b[7]!);

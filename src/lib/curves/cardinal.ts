@@ -6,7 +6,7 @@
 import type { Point } from "../types.js";
 import { finite } from "../validate.js";
 import type { PolyCurve } from "../polynomial.js";
-import { add, tangentSpline, type Combo, type Grid, type TangentEnds } from "./tangent-spline.js";
+import { blend, tangentSpline, type Combo, type Grid, type TangentEnds } from "./tangent-spline.js";
 
 /**
  * Options of `cardinal`.
@@ -20,7 +20,7 @@ export interface CardinalOptions {
 
 /** The tangent s(p_{i+1} − p_{i−1}) on the uniform grid, where v_{i−1} + v_i = p_{i+1} − p_{i−1}. */
 function cardinalTangent(s: number) {
-  return (i: number, g: Grid): Combo => add(add(new Map(), g.chord(i - 1), s), g.chord(i), s);
+  return (i: number, g: Grid): Combo => blend(g.chord(i - 1), s, g.chord(i), s);
 }
 
 /**

@@ -6,7 +6,7 @@
 import type { Point } from "../types.js";
 import { finite } from "../validate.js";
 import type { PolyCurve } from "../polynomial.js";
-import { add, tangentSpline, type Combo, type Grid, type TangentEnds } from "./tangent-spline.js";
+import { blend, tangentSpline, type Combo, type Grid, type TangentEnds } from "./tangent-spline.js";
 
 /**
  * Options of `catmullRom`. `alpha` is the exponent of the knot spacing t_{i+1} − t_i = |p_{i+1} −
@@ -26,11 +26,8 @@ export interface CatmullRomOptions {
  */
 function catmullRomTangent(i: number, g: Grid): Combo {
   const hm = g.span(i - 1), hp = g.span(i);
-  const c: Combo = new Map();
   const sum = hm + hp;
-  add(c, g.chord(i - 1), sum > 0 ? hp / sum : 0);
-  add(c, g.chord(i), sum > 0 ? hm / sum : 0);
-  return c;
+  return blend(g.chord(i - 1), sum > 0 ? hp / sum : 0, g.chord(i), sum > 0 ? hm / sum : 0);
 }
 
 /**

@@ -9,7 +9,7 @@
 import type { Point } from "../types.js";
 import { perVertex } from "../validate.js";
 import type { PolyCurve } from "../polynomial.js";
-import { add, tangentSpline, type Combo, type Grid, type TangentEnds } from "./tangent-spline.js";
+import { blend, tangentSpline, type Combo, type Grid, type TangentEnds } from "./tangent-spline.js";
 
 /**
  * Options of `kochanekBartels`: tension, continuity and bias (each usually in [−1, 1]; 0 by
@@ -46,7 +46,7 @@ export function kochanekBartels(points: readonly Point[], options: KochanekBarte
     const wm = ((1 - t) * (1 + c) * (1 + b)) / 2;
     const wp = ((1 - t) * (1 - c) * (1 - b)) / 2;
     // On the uniform grid the chords v_{i−1}, v_i are Δ⁻ and Δ⁺.
-    return add(add(new Map(), g.chord(i - 1), wm), g.chord(i), wp);
+    return blend(g.chord(i - 1), wm, g.chord(i), wp);
   };
   return tangentSpline({
     family: "a Kochanek–Bartels spline",

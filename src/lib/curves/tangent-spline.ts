@@ -55,6 +55,11 @@ export function add(target: Combo, source: Combo, factor: number): Combo {
   return target;
 }
 
+/** x·a + y·b as a new combination (a's entries first). */
+export function blend(a: Combo, x: number, b: Combo, y: number): Combo {
+  return add(add(new Map(), a, x), b, y);
+}
+
 /** The vertex grid: t_{i+1} = t_i + |p_{i+1} − p_i|^α (α = 0 gives t_i = i). */
 export function makeGrid(pts: readonly Point[], alpha: number, closed: boolean): Grid {
   const n = pts.length;
@@ -123,10 +128,10 @@ export function tangentSpline(setup: TangentSplineSetup): PolyCurve {
     } else if (ends === "natural" && i === 0) {
       // f″(0) = 0 with the inner tangent kept: v_0 = (3/2)(p_1 − p_0)/h − v_1/2.
       t1 = rule.incoming(1, grid);
-      t0 = add(add(new Map(), grid.chord(0), 1.5), t1, -0.5);
+      t0 = blend(grid.chord(0), 1.5, t1, -0.5);
     } else if (ends === "natural" && i === n - 2) {
       t0 = rule.outgoing(n - 2, grid);
-      t1 = add(add(new Map(), grid.chord(n - 2), 1.5), t0, -0.5);
+      t1 = blend(grid.chord(n - 2), 1.5, t0, -0.5);
     } else {
       t0 = rule.outgoing(a, grid);
       t1 = rule.incoming(b, grid);
