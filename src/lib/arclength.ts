@@ -17,10 +17,7 @@ const tables = new WeakMap<PolyCurve, SegmentLengths>();
 /** The segment lengths of a curve, computed on first use. */
 function table(c: PolyCurve): SegmentLengths {
   let t = tables.get(c);
-  if (!t) {
-    t = new SegmentLengths(c);
-    tables.set(c, t);
-  }
+  if (!t) tables.set(c, (t = new SegmentLengths(c)));
   return t;
 }
 

@@ -181,7 +181,6 @@ export class SegmentLengths {
   /** The rule on [a, b] of segment s (8 points below an eighth of the segment, else 16); sets `trusted`. */
   #rule(s: number, a: number, b: number): number {
     const rule = rules![b - a > 0.125 ? 1 : 0]!;
-    const c = this.#c;
     if (this.#cubic) return planarRule(this.#cubic, s, a, b, rule);
     const h = 0.5 * (b - a), mid = a + h;
     let sum = 0, hi = 0, lo = 0;

@@ -313,15 +313,15 @@ export class PolyCurve implements Curve {
         row.forEach((x, i) => (v += x * (m ? m[i]![a]! : +(i === a))));
         out[p.inputIds![a]!]! += v && v * (p.scale ? p.scale[a]! : 1) * scaleT;
       });
-      return bounded(out, "weights(t, derivative)");
-    }
-    // Global families: the coefficient of u^r for input j on every segment, from the same
-    // construction run on the unit inputs e_j (the curve is linear in its inputs).
-    const table = this.#weightTable();
-    const N = this.controlCount;
-    for (let j = 0; j < N; j++) {
-      const v = row.reduce((v, x, r) => v + x * table[(s * rows + r) * N + j]!, 0);
-      out[j] = v && v * scaleT;
+    } else {
+      // Global families: the coefficient of u^r for input j on every segment, from the same
+      // construction run on the unit inputs e_j (the curve is linear in its inputs).
+      const table = this.#weightTable();
+      const N = this.controlCount;
+      for (let j = 0; j < N; j++) {
+        const v = row.reduce((v, x, r) => v + x * table[(s * rows + r) * N + j]!, 0);
+        out[j] = v && v * scaleT;
+      }
     }
     return bounded(out, "weights(t, derivative)");
   }
@@ -353,7 +353,7 @@ export function toPolyCurve(curve: Curve): PolyCurve {
   if (typeof curve !== "object" || curve === null || typeof curve.segmentAt !== "function" || !Array.isArray(curve.joints)) {
     throw new TypeError("expected a Curve (with joints and segmentAt)");
   }
-  const pieces: PieceSpec[] = [];
+  const pieces: { t0: number; t1: number; basis: number[][]; controls: number[][] }[] = [];
   let degree = 0;
   let dimension = 0;
   const j = curve.joints;
@@ -366,14 +366,10 @@ export function toPolyCurve(curve: Curve): PolyCurve {
     dimension = controls[0]!.length;
     pieces.push({ t0: j[k]!, t1: j[k + 1]!, basis, controls });
   }
-  // Pad lower-degree segments with zero rows so that every segment has degree + 1 rows.
-  const padded = pieces.map((pc) => {
-    const cols = pc.basis[0]?.length ?? 0;
-    const rows = pc.basis.map((r) => r.slice());
-    while (rows.length < degree + 1) rows.push(new Array<number>(cols).fill(0));
-    return { ...pc, basis: rows };
-  });
-  p = new PolyCurve({ pieces: padded, degree, dimension, controlCount: curve.controlCount ?? 0 });
+  // Pad lower-degree segments with zero rows so that every segment has degree + 1 rows (the
+  // bases are points()'s copies, so they are padded in place).
+  for (const { basis } of pieces) while (basis.length <= degree) basis.push(new Array<number>(basis[0]!.length).fill(0));
+  p = new PolyCurve({ pieces, degree, dimension, controlCount: curve.controlCount ?? 0 });
   adopted.set(curve, p);
   return p;
 }

@@ -12,13 +12,6 @@ export function horner(c: ArrayLike<number>, x: number): number {
   return v;
 }
 
-function trim(c: readonly number[]): number[] {
-  let n = c.length;
-  const scale = c.reduce((m, x) => Math.max(m, Math.abs(x)), 0);
-  while (n > 0 && Math.abs(c[n - 1]!) <= 1e-15 * scale) n--;
-  return c.slice(0, n);
-}
-
 /**
  * One root in [a, b] where p(a), p(b) have opposite signs (or one is 0): regula falsi with
  * the Illinois modification, falling back to bisection whenever the bracket fails to halve.
@@ -54,8 +47,13 @@ function bracketed(c: readonly number[], a: number, b: number, fa: number, fb: n
 
 /** Sorted distinct real roots of the polynomial with ascending coefficients c in [a, b]. */
 export function rootsIn(coefficients: readonly number[], a: number, b: number): number[] {
-  const c = trim(coefficients);
-  const deg = c.length - 1;
+  // Trailing coefficients within rounding of 0 (relative to the largest) are dropped; the
+  // largest stays, so `scale` is that of the trimmed polynomial too.
+  const scale = coefficients.reduce((m, x) => Math.max(m, Math.abs(x)), 0);
+  let n = coefficients.length;
+  while (n > 0 && Math.abs(coefficients[n - 1]!) <= 1e-15 * scale) n--;
+  const c = coefficients.slice(0, n);
+  const deg = n - 1;
   if (deg < 1) return [];
   if (deg === 1) {
     const x = -c[0]! / c[1]!;
@@ -64,7 +62,6 @@ export function rootsIn(coefficients: readonly number[], a: number, b: number): 
   const dc = c.slice(1).map((x, k) => (k + 1) * x);
   const cuts = [a, ...rootsIn(dc, a, b).filter((x) => x > a && x < b), b];
   const out: number[] = [];
-  const scale = c.reduce((m, x) => Math.max(m, Math.abs(x)), 0);
   for (let k = 0; k + 1 < cuts.length; k++) {
     const lo = cuts[k]!, hi = cuts[k + 1]!;
     const flo = horner(c, lo), fhi = horner(c, hi);

@@ -211,10 +211,9 @@ export function drawPath(curve: Curve, sink: PathSink, options: DrawOptions = {}
         ok = true;
         for (const v of [0.25, 0.5, 0.75]) {
           const w = 1 - v;
-          const bx = w * w * w * P0[0]! + 3 * w * w * v * c1x + 3 * w * v * v * c2x + v * v * v * P1[0]!;
-          const by = w * w * w * P0[1]! + 3 * w * w * v * c1y + 3 * w * v * v * c2y + v * v * v * P1[1]!;
+          const cubic = (p0: number, a: number, b: number, p1: number) => w * w * w * p0 + 3 * w * w * v * a + 3 * w * v * v * b + v * v * v * p1;
           const q = c.evalLocal(s, u0 + v * h, 0, [0, 0, 0], 0);
-          if (Math.hypot(bx - q[0]!, by - q[1]!) > tol) {
+          if (Math.hypot(cubic(P0[0]!, c1x, c2x, P1[0]!) - q[0]!, cubic(P0[1]!, c1y, c2y, P1[1]!) - q[1]!) > tol) {
             ok = false;
             break;
           }
