@@ -70,7 +70,7 @@ function checkConstraints(constraints: readonly Constraint[]): void {
   constraints.forEach((c, i) => {
     const d = constraint(c, `constraints[${i}]`);
     if (d > n) {
-      throw new RangeError(`constraints[${i}] asks for derivative ${d}, which vanishes at degree ${n} (${n + 1} constraints)`);
+      throw new RangeError(`constraints[${i}] asks for derivative ${d}, which vanishes at degree ${n}`);
     }
   });
 }

@@ -71,7 +71,7 @@ export function convertSegment(
   const coefficients = composeBasis(bFrom, p);
   const out = solve(bTo, coefficients);
   if (out === null) {
-    throw new RangeError(`the ${to} form${to === "cardinal" ? ` with tension ${options.toTension ?? options.tension ?? 0}` : ""} cannot express every cubic (its basis matrix is singular)`);
+    throw new RangeError(`the ${to} form${to === "cardinal" ? ` with tension ${options.toTension ?? options.tension ?? 0}` : ""} cannot express every cubic`);
   }
   return bounded(out, "convertSegment(controls)");
 }

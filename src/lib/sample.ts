@@ -29,9 +29,9 @@ export function sample(curve: Curve, perSegment: number, out?: Float64Array): Fl
   const step = 1 / perSegment;
   const coef = c.coef;
   const stride = (deg + 1) * dim;
+  let o = 0;
   if (dim === 2 && deg === 3) {
     // The common case, unrolled: cubic segments in the plane.
-    let o = 0;
     for (let s = 0; s < nseg; s++) {
       const b = s * 8;
       const x0 = coef[b]!, y0 = coef[b + 1]!, x1 = coef[b + 2]!, y1 = coef[b + 3]!;
@@ -42,15 +42,10 @@ export function sample(curve: Curve, perSegment: number, out?: Float64Array): Fl
         res[o++] = ((y3 * u + y2) * u + y1) * u + y0;
       }
     }
-    const b = (nseg - 1) * 8;
-    res[o++] = coef[b]! + coef[b + 2]! + coef[b + 4]! + coef[b + 6]!;
-    res[o] = coef[b + 1]! + coef[b + 3]! + coef[b + 5]! + coef[b + 7]!;
-    return res;
-  }
-  if (c.bern) return sampleBernstein(c, perSegment, res);
+  } else if (c.bern) return sampleBernstein(c, perSegment, res);
   // Every other case: Horner's rule, as evalLocal writes it.
-  let o = 0;
-  for (let s = 0; s < nseg; s++) for (let j = 0; j < perSegment; j++, o += dim) c.evalLocal(s, j * step, 0, res, o);
+  else for (let s = 0; s < nseg; s++) for (let j = 0; j < perSegment; j++, o += dim) c.evalLocal(s, j * step, 0, res, o);
+  // The end point: the sum of the last segment's coefficients.
   const base = (nseg - 1) * stride;
   for (let k = 0; k < dim; k++) {
     let v = 0;
@@ -112,15 +107,10 @@ function sampleBernstein(c: PolyCurve, perSegment: number, res: Float64Array): F
         res[o++] = y * p;
         continue;
       }
+      // Other dimensions: Horner in r over p_n … p_0 for u ≤ ½, over p_0 … p_n beyond.
       for (let k = 0; k < dim; k++) {
-        let acc: number;
-        if (low) {
-          acc = scaled[n * dim + k]!;
-          for (let i = n - 1; i >= 0; i--) acc = acc * r + scaled[i * dim + k]!;
-        } else {
-          acc = scaled[k]!;
-          for (let i = 1; i <= n; i++) acc = acc * r + scaled[i * dim + k]!;
-        }
+        let acc = scaled[(low ? n : 0) * dim + k]!;
+        for (let i = 1; i <= n; i++) acc = acc * r + scaled[(low ? n - i : i) * dim + k]!;
         res[o++] = acc * p;
       }
     }
@@ -177,7 +167,6 @@ export function drawPath(curve: Curve, sink: PathSink, options: DrawOptions = {}
   if (c.dimension < 2) throw new RangeError("drawing needs points with at least two coordinates");
   const deg = c.degree;
   const b = new Array<number>(8);
-  const p = [0, 0, 0, 0, 0, 0, 0, 0];
   let lastX = NaN, lastY = NaN;
   const start = (x: number, y: number) => {
     const scale = 1e-12 * Math.max(1, Math.abs(x), Math.abs(y));
@@ -196,29 +185,24 @@ export function drawPath(curve: Curve, sink: PathSink, options: DrawOptions = {}
     }
     // Higher degree: split [0, 1] until each piece's cubic (matching position and
     // derivative at both ends) stays within tol of the curve at three interior points.
-    const e0 = c.evalLocal(s, 0, 0, p, 0);
+    const at = (u: number, m: number) => c.evalLocal(s, u, m, [0, 0, 0], 0);
+    const e0 = at(0, 0);
     start(e0[0]!, e0[1]!);
     const stack: [number, number, number][] = [[0, 1, 0]];
     while (stack.length) {
       const [u0, u1, depth] = stack.pop()!;
       const h = u1 - u0;
-      const P0 = c.evalLocal(s, u0, 0, [0, 0, 0], 0), D0 = c.evalLocal(s, u0, 1, [0, 0, 0], 0);
-      const P1 = c.evalLocal(s, u1, 0, [0, 0, 0], 0), D1 = c.evalLocal(s, u1, 1, [0, 0, 0], 0);
+      const P0 = at(u0, 0), D0 = at(u0, 1), P1 = at(u1, 0), D1 = at(u1, 1);
       const c1x = P0[0]! + (D0[0]! * h) / 3, c1y = P0[1]! + (D0[1]! * h) / 3;
       const c2x = P1[0]! - (D1[0]! * h) / 3, c2y = P1[1]! - (D1[1]! * h) / 3;
-      let ok = depth >= 16;
-      if (!ok) {
-        ok = true;
-        for (const v of [0.25, 0.5, 0.75]) {
+      const ok =
+        depth >= 16 ||
+        [0.25, 0.5, 0.75].every((v) => {
           const w = 1 - v;
           const cubic = (p0: number, a: number, b: number, p1: number) => w * w * w * p0 + 3 * w * w * v * a + 3 * w * v * v * b + v * v * v * p1;
-          const q = c.evalLocal(s, u0 + v * h, 0, [0, 0, 0], 0);
-          if (Math.hypot(cubic(P0[0]!, c1x, c2x, P1[0]!) - q[0]!, cubic(P0[1]!, c1y, c2y, P1[1]!) - q[1]!) > tol) {
-            ok = false;
-            break;
-          }
-        }
-      }
+          const q = at(u0 + v * h, 0);
+          return !(Math.hypot(cubic(P0[0]!, c1x, c2x, P1[0]!) - q[0]!, cubic(P0[1]!, c1y, c2y, P1[1]!) - q[1]!) > tol);
+        });
       if (ok) {
         sink.bezierCurveTo(c1x, c1y, c2x, c2y, P1[0]!, P1[1]!);
         lastX = P1[0]!;

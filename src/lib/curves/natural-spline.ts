@@ -48,7 +48,7 @@ interface Setup {
 }
 
 function checkEnd(e: unknown, what: string, dim: number): { derivative: 1 | 2; value: number[] } {
-  if (typeof e !== "object" || e === null) throw new TypeError(`${what} must be { derivative: 1 | 2, value: [...] }, got ${describe(e)}`);
+  if (typeof e !== "object" || e === null) throw new TypeError(`${what} must be { derivative, value }, got ${describe(e)}`);
   const d = (e as EndDerivative).derivative;
   if (d !== 1 && d !== 2) throw new RangeError(`${what}.derivative must be 1 or 2, got ${describe(d)}`);
   return { derivative: d, value: vector((e as EndDerivative).value, `${what}.value`, dim) };
