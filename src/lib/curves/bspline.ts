@@ -164,14 +164,14 @@ export function bspline(points: readonly Point[], options: BSplineOptions): Poly
   if (!(knots[d - 1]! < knots[n]!)) {
     throw new RangeError(`the knot vector leaves no parameter range: the domain [${knots[d - 1]}, ${knots[n]}] is empty`);
   }
-  return new PolyCurve({ pieces: spanPieces(pts, d, knots, n), degree: d - 1, dimension: pts[0]!.length, controlCount: n });
+  return spanCurve(pts, d, knots, n);
 }
 
 /**
- * One piece per non-empty span of the domain. `inputs` is the number of distinct inputs:
- * for a closed curve the wrapped control points are inputs (i mod inputs) again.
+ * The curve of order d with one piece per non-empty span of the domain. `inputs` is the number
+ * of distinct inputs: for a closed curve the wrapped control points are inputs (i mod inputs) again.
  */
-function spanPieces(pts: readonly (readonly number[])[], d: number, knots: readonly number[], inputs: number): PieceSpec[] {
+function spanCurve(pts: readonly (readonly number[])[], d: number, knots: readonly number[], inputs: number): PolyCurve {
   const n = pts.length;
   const pieces: PieceSpec[] = [];
   // Uniform stretches share one basis matrix: key it by the knot spacings it depends on.
@@ -222,7 +222,7 @@ function spanPieces(pts: readonly (readonly number[])[], d: number, knots: reado
       pieces.push(piece);
     }
   }
-  return pieces;
+  return new PolyCurve({ pieces, degree: d - 1, dimension: pts[0]!.length, controlCount: inputs });
 }
 
 /**
@@ -272,7 +272,7 @@ export function closedBspline(points: readonly Point[], options: { readonly orde
   const n = pts.length;
   const wrapped = [...pts, ...pts.slice(0, d - 1)];
   const knots = Array.from({ length: wrapped.length + d }, (_, i) => i);
-  return new PolyCurve({ pieces: spanPieces(wrapped, d, knots, n), degree: d - 1, dimension: pts[0]!.length, controlCount: n });
+  return spanCurve(wrapped, d, knots, n);
 }
 
 /**

@@ -15,8 +15,7 @@ let hermiteBasisCache: number[][] | null = null;
  * Never throws: the four constraints are fixed and independent.
  */
 export function hermiteBasis(): number[][] {
-  hermiteBasisCache ??= familyBasis(CONSTRAINTS.hermite);
-  return hermiteBasisCache.map((r) => r.slice());
+  return sharedHermiteBasis().map((r) => r.slice());
 }
 
 /** Shared, never-mutated copy for the families that build Hermite-form segments. */

@@ -18,8 +18,12 @@ let naturalBasisCache: number[][] | null = null;
  * Never throws: the four constraints are fixed and independent.
  */
 export function naturalBasis(): number[][] {
-  naturalBasisCache ??= familyBasis(CONSTRAINTS.natural);
-  return naturalBasisCache.map((r) => r.slice());
+  return sharedNaturalBasis().map((r) => r.slice());
+}
+
+/** Shared, never-mutated copy for the chain's segments. */
+function sharedNaturalBasis(): readonly (readonly number[])[] {
+  return (naturalBasisCache ??= familyBasis(CONSTRAINTS.natural));
 }
 
 /**
@@ -55,8 +59,7 @@ export function naturalChain(points: readonly Point[], options: NaturalChainOpti
 }
 
 function build(inputs: readonly (readonly number[])[], N: number): PolyCurve {
-  naturalBasisCache ??= familyBasis(CONSTRAINTS.natural);
-  const basis = naturalBasisCache;
+  const basis = sharedNaturalBasis();
   const dim = inputs[0]!.length;
   let p = inputs[0]!.slice();
   let d1 = inputs[N]!.slice();
