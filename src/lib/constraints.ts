@@ -4,17 +4,18 @@
  * its segments with these three functions.
  */
 import type { Constraint, Matrix } from "./types.js";
-import { firstDependentRow, product, solve } from "./matrix.js";
+import { eye, firstDependentRow, product, solve } from "./matrix.js";
+import { powerRow } from "./polynomial.js";
 import { MAX_DEGREE, bounded, describe, finite, integer, points } from "./validate.js";
 
 /** Thrown when a set of constraints does not fix the polynomial (C is singular). */
 export class SingularConstraintsError extends Error {
   /** Index of the first constraint that depends on earlier ones. */
-  readonly dependent: number;
+  declare readonly dependent: number;
   /** The earlier constraints it is a combination of. */
-  readonly on: readonly number[];
+  declare readonly on: readonly number[];
   /** `row[dependent] = Σ coefficients[k] · row[on[k]]` of C. */
-  readonly coefficients: readonly number[];
+  declare readonly coefficients: readonly number[];
 
   constructor(constraints: readonly Constraint[], dependent: number, on: number[], coefficients: number[]) {
     const name = (i: number) => `${i} (${constraintLabel(constraints[i]!)})`;
@@ -24,10 +25,10 @@ export class SingularConstraintsError extends Error {
         : `it follows from constraint${on.length > 1 ? "s" : ""} ${on.map(name).join(", ")}` +
           `: row ${dependent} = ${on.map((j, k) => `${formatCoefficient(coefficients[k]!)}·row ${j}`).join(" + ")}`;
     super(`Singular constraints: constraint ${name(dependent)} does not add information; ${rhs}.`);
-    this.name = "SingularConstraintsError";
     this.dependent = dependent;
     this.on = on;
     this.coefficients = coefficients;
+    this.name = "SingularConstraintsError";
   }
 }
 
@@ -50,13 +51,6 @@ function superscript(n: number): string {
   return String(n).replace(/\d/g, (c) => "⁰¹²³⁴⁵⁶⁷⁸⁹"[Number(c)]!);
 }
 
-/** k!/(k−d)!: the factor that the d-th derivative of u^k carries. */
-function fallingFactorial(k: number, d: number): number {
-  let f = 1;
-  for (let j = 0; j < d; j++) f *= k - j;
-  return f;
-}
-
 /** Checks one constraint, `what` naming it; returns its derivative order. */
 function constraint(c: Constraint, what: string): number {
   if (typeof c !== "object" || c === null) throw new TypeError(`${what} must be an object { u, derivative? }`);
@@ -76,9 +70,7 @@ function checkConstraints(constraints: readonly Constraint[]): void {
   constraints.forEach((c, i) => {
     const d = constraint(c, `constraints[${i}]`);
     if (d > n) {
-      throw new RangeError(
-        `constraints[${i}] asks for derivative ${d}, but ${constraints.length} constraints make a polynomial of degree ${n}, whose derivatives above ${n} vanish`,
-      );
+      throw new RangeError(`constraints[${i}] asks for derivative ${d}, which vanishes at degree ${n}`);
     }
   });
 }
@@ -102,19 +94,12 @@ export function constraintMatrix(constraints: readonly Constraint[]): number[][]
 
 /** The rows of C, for constraints already known to be well formed. */
 function rows(constraints: readonly Constraint[]): number[][] {
-  const size = constraints.length;
-  return constraints.map(({ u, derivative = 0 }) => {
-    const row = new Array<number>(size).fill(0);
-    for (let k = derivative; k < size; k++) {
-      row[k] = fallingFactorial(k, derivative) * (k === derivative ? 1 : u ** (k - derivative));
-    }
-    return row;
-  });
+  return constraints.map(({ u, derivative = 0 }) => powerRow(constraints.length, u, derivative));
 }
 
 /** C⁻¹ · mix (the identity when omitted), cleaned of rounding noise around 0; null when C is singular. */
 function invert(c: number[][], mix: Matrix | undefined): number[][] | null {
-  const b = solve(c, mix ?? c.map((_, i) => c.map((__, j) => (i === j ? 1 : 0))));
+  const b = solve(c, mix ?? eye(c.length));
   return b && b.map((row) => row.map(cleanZero));
 }
 
@@ -167,7 +152,9 @@ export function basisMatrix(constraints: readonly Constraint[], mix?: Matrix): n
  */
 export function familyBasis(constraints: readonly Constraint[], mix?: Matrix): number[][] {
   const b = invert(rows(constraints), mix);
-  if (b === null) throw new RangeError(`the constraints ${constraints.map(constraintLabel).join(", ")} do not fix the polynomial`);
+  // (The families' constraint sets are independent, so this is a guard, kept cheap: the
+  // labels of constraintLabel would bring its checks into every program that uses a family.)
+  if (b === null) throw new RangeError(`the constraints ${JSON.stringify(constraints)} do not fix the polynomial`);
   return b;
 }
 
@@ -190,10 +177,10 @@ export function blending(basis: Matrix, u: number, derivative = 0): number[] {
   const rows = basis.length;
   const cols = rows === 0 ? 0 : basis[0]!.length;
   const out = new Array<number>(cols).fill(0);
+  const w = powerRow(rows, u, derivative);
   for (let r = derivative; r < rows; r++) {
-    const w = fallingFactorial(r, derivative) * (r === derivative ? 1 : u ** (r - derivative));
     const br = basis[r]!;
-    for (let i = 0; i < cols; i++) out[i]! += w * br[i]!;
+    for (let i = 0; i < cols; i++) out[i]! += w[r]! * br[i]!;
   }
   return bounded(out, "blending(basis, u)");
 }

@@ -15,14 +15,16 @@ const rowsOf = (a: unknown, what: string) => points(a, what, 0, what);
  * @throws {RangeError} when `n` is negative or above 4096
  */
 export function identity(n: number): number[][] {
-  integer(n, "n", 0, 4096);
-  const m: number[][] = [];
-  for (let i = 0; i < n; i++) {
+  return eye(integer(n, "n", 0, 4096));
+}
+
+/** The n × n identity, unchecked (the library's own sizes). @internal */
+export function eye(n: number): number[][] {
+  return Array.from({ length: n }, (_, i) => {
     const row = new Array<number>(n).fill(0);
     row[i] = 1;
-    m.push(row);
-  }
-  return m;
+    return row;
+  });
 }
 
 /**
@@ -92,7 +94,7 @@ export function solve(a: Matrix, b: Matrix): number[][] | null {
   const w: number[][] = [];
   for (let i = 0; i < n; i++) {
     const ai = a[i]!;
-    if (ai.length !== n) throw new RangeError(`solve: row ${i} has ${ai.length} entries, not ${n} (the matrix must be square)`);
+    if (ai.length !== n) throw new RangeError(`a must be square: row ${i} has ${ai.length} entries, not ${n}`);
     let scale = 0;
     for (let j = 0; j < n; j++) scale = Math.max(scale, Math.abs(ai[j]!));
     if (scale === 0) return null;

@@ -5,6 +5,7 @@
  * rule over a Float64Array.
  */
 import type { Curve, Segment } from "./types.js";
+import { eye } from "./matrix.js";
 import { bounded, finite, integer, points } from "./validate.js";
 
 /** One segment as a family describes it. */
@@ -52,12 +53,6 @@ export interface CurveSpec {
   readonly linear?: (inputs: number[][]) => PolyCurve;
 }
 
-/** How far outside the domain a parameter may be and still count as rounding. */
-function slack(t0: number, t1: number): number {
-  return 1e-12 * Math.max(1, Math.abs(t0), Math.abs(t1));
-}
-
-/** n!/(n−m)!. */
 /**
  * The `order`-th (≤ n) derivatives in u of the n + 1 Bernstein polynomials of degree n at u: the
  * degree-(n − order) ones by the recurrence b_i ← (1 − u) b_i + u b_{i−1}, then `order` times
@@ -69,10 +64,26 @@ function bernsteinDerivatives(n: number, order: number, u: number): number[] {
   return b;
 }
 
-function falling(n: number, m: number): number {
+/** The largest k in [lo, hi) with a[k] ≤ x, for an ascending `a` with a[lo] ≤ x < a[hi]. */
+export function bisect(a: ArrayLike<number>, x: number, lo: number, hi: number): number {
+  while (hi - lo > 1) {
+    const m = (lo + hi) >> 1;
+    if (a[m]! <= x) lo = m;
+    else hi = m;
+  }
+  return lo;
+}
+
+/** n!/(n−m)!: the factor that the m-th derivative of uⁿ carries. */
+export function falling(n: number, m: number): number {
   let f = 1;
   for (let j = 0; j < m; j++) f *= n - j;
   return f;
+}
+
+/** The d-th derivative of the power row [1 u … u^(size−1)] at u. */
+export function powerRow(size: number, u: number, d: number): number[] {
+  return Array.from({ length: size }, (_, k) => (k < d ? 0 : falling(k, d) * u ** (k - d)));
 }
 
 /**
@@ -83,26 +94,28 @@ function falling(n: number, m: number): number {
  *   follow one another, or the coefficients overflow to infinity
  */
 export class PolyCurve implements Curve {
-  readonly domain: readonly [number, number];
-  readonly joints: readonly number[];
-  readonly degree: number;
-  readonly dimension: number;
-  readonly controlCount: number;
+  // Declared only (the constructor sets every one, in this order), so that no field
+  // initialisers are emitted.
+  declare readonly domain: readonly [number, number];
+  declare readonly joints: readonly number[];
+  declare readonly degree: number;
+  declare readonly dimension: number;
+  declare readonly controlCount: number;
   /** @internal Segment boundaries, `segments + 1` increasing values. */
-  readonly breaks: Float64Array;
+  declare readonly breaks: Float64Array;
   /** @internal Power coefficients, `coef[((s·(degree+1)) + r)·dimension + c]`. */
-  readonly coef: Float64Array;
+  declare readonly coef: Float64Array;
   /** @internal Bernstein control points, same layout as coef, or null (see BERNSTEIN_ABOVE). */
-  readonly bern: Float64Array | null;
+  declare readonly bern: Float64Array | null;
   /** @internal */
-  readonly pieces: readonly PieceSpec[];
+  declare readonly pieces: readonly PieceSpec[];
   readonly #linear: CurveSpec["linear"];
-  #weightTable: Float64Array | null = null;
+  #table: Float64Array | null = null;
   readonly #scratch: Float64Array | null;
 
   constructor(spec: CurveSpec) {
     const { pieces, degree, dimension } = spec;
-    if (pieces.length === 0) throw new RangeError("a curve needs at least one non-empty segment");
+    if (pieces.length === 0) throw new RangeError("a curve needs a non-empty segment");
     const n = pieces.length;
     const rows = degree + 1;
     const breaks = new Float64Array(n + 1);
@@ -110,8 +123,8 @@ export class PolyCurve implements Curve {
     for (let s = 0; s < n; s++) {
       const p = pieces[s]!;
       breaks[s] = p.t0;
-      if (!(p.t1 - p.t0 > 0 && p.t1 - p.t0 < Infinity)) throw new RangeError(`segment ${s} is empty or unbounded: [${p.t0}, ${p.t1}]`);
-      if (s > 0 && p.t0 !== pieces[s - 1]!.t1) throw new RangeError(`segment ${s} does not start where segment ${s - 1} ends`);
+      if (!(p.t1 - p.t0 > 0 && p.t1 - p.t0 < Infinity)) throw new RangeError(`segment ${s} [${p.t0}, ${p.t1}] is empty or unbounded`);
+      if (s > 0 && p.t0 !== pieces[s - 1]!.t1) throw new RangeError(`segment ${s} does not start where ${s - 1} ends`);
       const { basis, controls } = p;
       const k = controls.length;
       for (let r = 0; r < rows; r++) {
@@ -131,7 +144,7 @@ export class PolyCurve implements Curve {
     for (let s = 0, o = 0; s < n; s++) {
       let sum = 0;
       for (const e = o + rows * dimension; o < e; o++) sum += Math.abs(coef[o]!);
-      if (!(sum < Infinity)) throw new RangeError("the curve's coefficients are not finite; the inputs are too large");
+      if (!(sum < Infinity)) throw new RangeError("the curve's coefficients are not finite (inputs too large)");
     }
     let bern: Float64Array | null = null;
     if (degree > BERNSTEIN_ABOVE && pieces.every((p) => p.bezier && p.bezier.length === rows)) {
@@ -141,17 +154,17 @@ export class PolyCurve implements Curve {
         for (let r = 0; r < rows; r++) for (let c = 0; c < dimension; c++) bern[(s * rows + r) * dimension + c] = bz[r]![c]!;
       }
     }
-    this.bern = bern;
     this.#scratch = bern ? new Float64Array(rows) : null;
-    this.breaks = breaks;
-    this.coef = coef;
-    this.pieces = pieces;
-    this.degree = degree;
-    this.dimension = dimension;
-    this.controlCount = spec.controlCount;
     this.#linear = spec.linear;
     this.domain = Object.freeze([breaks[0]!, breaks[n]!] as [number, number]);
     this.joints = Object.freeze(Array.from(breaks));
+    this.degree = degree;
+    this.dimension = dimension;
+    this.controlCount = spec.controlCount;
+    this.breaks = breaks;
+    this.coef = coef;
+    this.bern = bern;
+    this.pieces = pieces;
     Object.freeze(this);
   }
 
@@ -170,20 +183,15 @@ export class PolyCurve implements Curve {
     finite(t, "t");
     const lo = b[0]!, hi = b[n]!;
     if (t < lo || t > hi) {
-      const eps = slack(lo, hi);
+      // Outside by rounding only: accepted (and clamped by local).
+      const eps = 1e-12 * Math.max(1, Math.abs(lo), Math.abs(hi));
       if (t < lo - eps || t > hi + eps) {
         throw new RangeError(`t = ${t} is outside the curve's domain [${lo}, ${hi}]`);
       }
     }
     if (t >= b[n - 1]!) return n - 1;
     if (t < b[1]!) return 0;
-    let a = 1, z = n - 1; // invariant: b[a] <= t < b[z]
-    while (z - a > 1) {
-      const m = (a + z) >> 1;
-      if (t >= b[m]!) a = m;
-      else z = m;
-    }
-    return a;
+    return bisect(b, t, 1, n - 1);
   }
 
   /** Local parameter of t in segment s (clamped into [0, 1] to absorb rounding). */
@@ -258,31 +266,15 @@ export class PolyCurve implements Curve {
     for (let c = 0; c < dim; c++) {
       for (let i = 0; i <= n; i++) w[i] = bern[base + i * dim + c]!;
       for (let d = 0; d < m; d++) for (let i = 0; i < n - d; i++) w[i] = w[i + 1]! - w[i]!;
-      let acc: number;
-      if (u <= 0.5) {
-        const r = u / v;
-        let binom = 1;
-        acc = w[0]!;
-        let rp = 1;
-        for (let i = 1; i <= k; i++) {
-          binom = (binom * (k - i + 1)) / i;
-          rp *= r;
-          acc += binom * rp * w[i]!;
-        }
-        acc *= v ** k;
-      } else {
-        const r = v / u;
-        let binom = 1;
-        acc = w[k]!;
-        let rp = 1;
-        for (let i = 1; i <= k; i++) {
-          binom = (binom * (k - i + 1)) / i;
-          rp *= r;
-          acc += binom * rp * w[k - i]!;
-        }
-        acc *= u ** k;
+      // Up to the middle, powers of r = u/(1 − u) from w[0]; beyond it, of (1 − u)/u from w[k].
+      const low = u <= 0.5, r = low ? u / v : v / u;
+      let binom = 1, rp = 1, acc = w[low ? 0 : k]!;
+      for (let i = 1; i <= k; i++) {
+        binom = (binom * (k - i + 1)) / i;
+        rp *= r;
+        acc += binom * rp * w[low ? i : k - i]!;
       }
-      out[offset + c] = factor * acc;
+      out[offset + c] = factor * (acc * (low ? v : u) ** k);
     }
     return out;
   }
@@ -313,9 +305,7 @@ export class PolyCurve implements Curve {
     // (Above the degree every derivative is 0, which the power row gives.)
     const bern = p.inputIds && this.bern && derivative <= this.degree;
     const rows = this.degree + 1;
-    const row = bern
-      ? bernsteinDerivatives(this.degree, derivative, u)
-      : Array.from({ length: rows }, (_, r) => (r < derivative ? 0 : falling(r, derivative) * u ** (r - derivative)));
+    const row = bern ? bernsteinDerivatives(this.degree, derivative, u) : powerRow(rows, u, derivative);
     if (p.inputIds) {
       const m = bern ? p.bezierMix : p.basis;
       p.controls.forEach((_, a) => {
@@ -323,32 +313,28 @@ export class PolyCurve implements Curve {
         row.forEach((x, i) => (v += x * (m ? m[i]![a]! : +(i === a))));
         out[p.inputIds![a]!]! += v && v * (p.scale ? p.scale[a]! : 1) * scaleT;
       });
-      return bounded(out, "weights(t, derivative)");
-    }
-    // Global families: the coefficient of u^r for input j on every segment, from the same
-    // construction run on the unit inputs e_j (the curve is linear in its inputs).
-    const table = this.weightTable();
-    const N = this.controlCount;
-    for (let j = 0; j < N; j++) {
-      const v = row.reduce((v, x, r) => v + x * table[(s * rows + r) * N + j]!, 0);
-      out[j] = v && v * scaleT;
+    } else {
+      // Global families: the coefficient of u^r for input j on every segment, from the same
+      // construction run on the unit inputs e_j (the curve is linear in its inputs).
+      const table = this.#weightTable();
+      const N = this.controlCount;
+      for (let j = 0; j < N; j++) {
+        const v = row.reduce((v, x, r) => v + x * table[(s * rows + r) * N + j]!, 0);
+        out[j] = v && v * scaleT;
+      }
     }
     return bounded(out, "weights(t, derivative)");
   }
 
-  private weightTable(): Float64Array {
-    if (this.#weightTable) return this.#weightTable;
+  #weightTable(): Float64Array {
+    if (this.#table) return this.#table;
     // An N × N table: refused for N beyond 1024 rather than allocated.
     const N = integer(this.controlCount, "weights(t): the curve's number of inputs", 0, 1024);
-    const units = Array.from({ length: N }, (_, j) => {
-      const e = new Array<number>(N).fill(0);
-      e[j] = 1;
-      return e;
-    });
-    // Inputs of dimension N: coordinate j of the rebuilt curve is the weight of input j.
-    // A private cache (private fields are outside Object.freeze): the curve's values never change.
-    const rebuilt = this.#linear!(units);
-    this.#weightTable = rebuilt.coef;
+    // Inputs of dimension N, the unit vectors: coordinate j of the rebuilt curve is the weight
+    // of input j. A private cache (private fields are outside Object.freeze): the curve's
+    // values never change.
+    const rebuilt = this.#linear!(eye(N));
+    this.#table = rebuilt.coef;
     return rebuilt.coef;
   }
 }
@@ -365,9 +351,9 @@ export function toPolyCurve(curve: Curve): PolyCurve {
   let p = adopted.get(curve);
   if (p) return p;
   if (typeof curve !== "object" || curve === null || typeof curve.segmentAt !== "function" || !Array.isArray(curve.joints)) {
-    throw new TypeError("expected a Curve (an object with domain, joints and segmentAt)");
+    throw new TypeError("expected a Curve (with joints and segmentAt)");
   }
-  const pieces: PieceSpec[] = [];
+  const pieces: { t0: number; t1: number; basis: number[][]; controls: number[][] }[] = [];
   let degree = 0;
   let dimension = 0;
   const j = curve.joints;
@@ -380,14 +366,10 @@ export function toPolyCurve(curve: Curve): PolyCurve {
     dimension = controls[0]!.length;
     pieces.push({ t0: j[k]!, t1: j[k + 1]!, basis, controls });
   }
-  // Pad lower-degree segments with zero rows so that every segment has degree + 1 rows.
-  const padded = pieces.map((pc) => {
-    const cols = pc.basis[0]?.length ?? 0;
-    const rows = pc.basis.map((r) => r.slice());
-    while (rows.length < degree + 1) rows.push(new Array<number>(cols).fill(0));
-    return { ...pc, basis: rows };
-  });
-  p = new PolyCurve({ pieces: padded, degree, dimension, controlCount: curve.controlCount ?? 0 });
+  // Pad lower-degree segments with zero rows so that every segment has degree + 1 rows (the
+  // bases are points()'s copies, so they are padded in place).
+  for (const { basis } of pieces) while (basis.length <= degree) basis.push(new Array<number>(basis[0]!.length).fill(0));
+  p = new PolyCurve({ pieces, degree, dimension, controlCount: curve.controlCount ?? 0 });
   adopted.set(curve, p);
   return p;
 }

@@ -23,15 +23,15 @@ export function sample(curve: Curve, perSegment: number, out?: Float64Array): Fl
   const dim = c.dimension, deg = c.degree, nseg = c.segments;
   // At most MAX_COUNT numbers in all.
   integer(perSegment, "perSegment", 1, Math.floor((MAX_COUNT / dim - 1) / nseg));
-  const res = buffer(out, (nseg * perSegment + 1) * dim, `${nseg} segments × ${perSegment} + 1 points of dimension ${dim}`);
+  const res = buffer(out, (nseg * perSegment + 1) * dim, `${nseg * perSegment + 1} points of dimension ${dim}`);
   // u = j·step rather than j/perSegment: the same to within an ulp, and a multiplication is
   // several times cheaper than a division in a loop this short.
   const step = 1 / perSegment;
   const coef = c.coef;
   const stride = (deg + 1) * dim;
+  let o = 0;
   if (dim === 2 && deg === 3) {
     // The common case, unrolled: cubic segments in the plane.
-    let o = 0;
     for (let s = 0; s < nseg; s++) {
       const b = s * 8;
       const x0 = coef[b]!, y0 = coef[b + 1]!, x1 = coef[b + 2]!, y1 = coef[b + 3]!;
@@ -42,24 +42,10 @@ export function sample(curve: Curve, perSegment: number, out?: Float64Array): Fl
         res[o++] = ((y3 * u + y2) * u + y1) * u + y0;
       }
     }
-    const b = (nseg - 1) * 8;
-    res[o++] = coef[b]! + coef[b + 2]! + coef[b + 4]! + coef[b + 6]!;
-    res[o] = coef[b + 1]! + coef[b + 3]! + coef[b + 5]! + coef[b + 7]!;
-    return res;
-  }
-  let o = 0;
-  if (c.bern) return sampleBernstein(c, perSegment, res);
-  for (let s = 0; s < nseg; s++) {
-    const base = s * stride;
-    for (let j = 0; j < perSegment; j++) {
-      const u = j * step;
-      for (let k = 0; k < dim; k++) {
-        let v = coef[base + deg * dim + k]!;
-        for (let r = deg - 1; r >= 0; r--) v = v * u + coef[base + r * dim + k]!;
-        res[o++] = v;
-      }
-    }
-  }
+  } else if (c.bern) return sampleBernstein(c, perSegment, res);
+  // Every other case: Horner's rule, as evalLocal writes it.
+  else for (let s = 0; s < nseg; s++) for (let j = 0; j < perSegment; j++, o += dim) c.evalLocal(s, j * step, 0, res, o);
+  // The end point: the sum of the last segment's coefficients.
   const base = (nseg - 1) * stride;
   for (let k = 0; k < dim; k++) {
     let v = 0;
@@ -121,15 +107,10 @@ function sampleBernstein(c: PolyCurve, perSegment: number, res: Float64Array): F
         res[o++] = y * p;
         continue;
       }
+      // Other dimensions: Horner in r over p_n … p_0 for u ≤ ½, over p_0 … p_n beyond.
       for (let k = 0; k < dim; k++) {
-        let acc: number;
-        if (low) {
-          acc = scaled[n * dim + k]!;
-          for (let i = n - 1; i >= 0; i--) acc = acc * r + scaled[i * dim + k]!;
-        } else {
-          acc = scaled[k]!;
-          for (let i = 1; i <= n; i++) acc = acc * r + scaled[i * dim + k]!;
-        }
+        let acc = scaled[(low ? n : 0) * dim + k]!;
+        for (let i = 1; i <= n; i++) acc = acc * r + scaled[(low ? n - i : i) * dim + k]!;
         res[o++] = acc * p;
       }
     }
@@ -140,31 +121,17 @@ function sampleBernstein(c: PolyCurve, perSegment: number, res: Float64Array): F
   return res;
 }
 
-/** The cubic Bézier control points (x, y only) of segment s on [u0, u1], from its power form. */
-function cubicOf(c: PolyCurve, s: number, u0: number, u1: number, out: number[]): number[] {
-  // Reparameterize v ∈ [0, 1] ↦ u = u0 + (u1 − u0)v, then b0 = a0, b1 = a0 + a1/3,
-  // b2 = a0 + 2a1/3 + a2/3, b3 = a0 + a1 + a2 + a3 (the inverse of the cubic Bernstein matrix).
-  const dim = c.dimension, deg = c.degree;
-  const h = u1 - u0;
+/** The cubic Bézier control points (x, y only) of segment s (degree ≤ 3), from its power form. */
+function cubicOf(c: PolyCurve, s: number, out: number[]): number[] {
+  // b0 = a0, b1 = a0 + a1/3, b2 = a0 + 2a1/3 + a2/3, b3 = a0 + a1 + a2 + a3 (the inverse of the
+  // cubic Bernstein matrix), with a_r = f^(r)(0)/r!, the Taylor coefficients at u = 0.
+  const d = [0, 1, 2, 3].map((r) => (r > c.degree ? null : c.evalLocal(s, 0, r, new Array<number>(c.dimension))));
   for (let k = 0; k < 2; k++) {
-    const a = [0, 0, 0, 0];
-    // Taylor coefficients at u0, scaled by h^r: a_r = f^(r)(u0) h^r / r!
-    const base = s * (deg + 1) * dim;
-    for (let r = 0; r <= Math.min(deg, 3); r++) {
-      let v = 0;
-      for (let q = deg; q >= r; q--) {
-        let f = 1;
-        for (let j = 0; j < r; j++) f *= q - j;
-        v = v * u0 + f * c.coef[base + q * dim + k]!;
-      }
-      let fact = 1;
-      for (let j = 2; j <= r; j++) fact *= j;
-      a[r] = (v * h ** r) / fact;
-    }
-    out[k] = a[0]!;
-    out[2 + k] = a[0]! + a[1]! / 3;
-    out[4 + k] = a[0]! + (2 * a[1]!) / 3 + a[2]! / 3;
-    out[6 + k] = a[0]! + a[1]! + a[2]! + a[3]!;
+    const [a0, a1, a2, a3] = d.map((v, r) => (v ? v[k]! / (r === 3 ? 6 : r || 1) : 0)) as [number, number, number, number];
+    out[k] = a0;
+    out[2 + k] = a0 + a1 / 3;
+    out[4 + k] = a0 + (2 * a1) / 3 + a2 / 3;
+    out[6 + k] = a0 + a1 + a2 + a3;
   }
   return out;
 }
@@ -200,7 +167,6 @@ export function drawPath(curve: Curve, sink: PathSink, options: DrawOptions = {}
   if (c.dimension < 2) throw new RangeError("drawing needs points with at least two coordinates");
   const deg = c.degree;
   const b = new Array<number>(8);
-  const p = [0, 0, 0, 0, 0, 0, 0, 0];
   let lastX = NaN, lastY = NaN;
   const start = (x: number, y: number) => {
     const scale = 1e-12 * Math.max(1, Math.abs(x), Math.abs(y));
@@ -208,7 +174,7 @@ export function drawPath(curve: Curve, sink: PathSink, options: DrawOptions = {}
   };
   for (let s = 0; s < c.segments; s++) {
     if (deg <= 3) {
-      cubicOf(c, s, 0, 1, b);
+      cubicOf(c, s, b);
       start(b[0]!, b[1]!);
       if (deg === 0) sink.lineTo(b[0]!, b[1]!);
       else if (deg === 1) sink.lineTo(b[6]!, b[7]!);
@@ -219,30 +185,24 @@ export function drawPath(curve: Curve, sink: PathSink, options: DrawOptions = {}
     }
     // Higher degree: split [0, 1] until each piece's cubic (matching position and
     // derivative at both ends) stays within tol of the curve at three interior points.
-    const e0 = c.evalLocal(s, 0, 0, p, 0);
+    const at = (u: number, m: number) => c.evalLocal(s, u, m, [0, 0, 0], 0);
+    const e0 = at(0, 0);
     start(e0[0]!, e0[1]!);
     const stack: [number, number, number][] = [[0, 1, 0]];
     while (stack.length) {
       const [u0, u1, depth] = stack.pop()!;
       const h = u1 - u0;
-      const P0 = c.evalLocal(s, u0, 0, [0, 0, 0], 0), D0 = c.evalLocal(s, u0, 1, [0, 0, 0], 0);
-      const P1 = c.evalLocal(s, u1, 0, [0, 0, 0], 0), D1 = c.evalLocal(s, u1, 1, [0, 0, 0], 0);
+      const P0 = at(u0, 0), D0 = at(u0, 1), P1 = at(u1, 0), D1 = at(u1, 1);
       const c1x = P0[0]! + (D0[0]! * h) / 3, c1y = P0[1]! + (D0[1]! * h) / 3;
       const c2x = P1[0]! - (D1[0]! * h) / 3, c2y = P1[1]! - (D1[1]! * h) / 3;
-      let ok = depth >= 16;
-      if (!ok) {
-        ok = true;
-        for (const v of [0.25, 0.5, 0.75]) {
+      const ok =
+        depth >= 16 ||
+        [0.25, 0.5, 0.75].every((v) => {
           const w = 1 - v;
-          const bx = w * w * w * P0[0]! + 3 * w * w * v * c1x + 3 * w * v * v * c2x + v * v * v * P1[0]!;
-          const by = w * w * w * P0[1]! + 3 * w * w * v * c1y + 3 * w * v * v * c2y + v * v * v * P1[1]!;
-          const q = c.evalLocal(s, u0 + v * h, 0, [0, 0, 0], 0);
-          if (Math.hypot(bx - q[0]!, by - q[1]!) > tol) {
-            ok = false;
-            break;
-          }
-        }
-      }
+          const cubic = (p0: number, a: number, b: number, p1: number) => w * w * w * p0 + 3 * w * w * v * a + 3 * w * v * v * b + v * v * v * p1;
+          const q = at(u0 + v * h, 0);
+          return !(Math.hypot(cubic(P0[0]!, c1x, c2x, P1[0]!) - q[0]!, cubic(P0[1]!, c1y, c2y, P1[1]!) - q[1]!) > tol);
+        });
       if (ok) {
         sink.bezierCurveTo(c1x, c1y, c2x, c2y, P1[0]!, P1[1]!);
         lastX = P1[0]!;
