@@ -153,7 +153,7 @@ export interface DrawOptions {
  * exact bezierCurveTo per segment of degree 2 or 3, and cubic Hermite pieces within
  * `tolerance` for higher degrees. A moveTo starts every piece that does not begin where the
  * previous one ended (the curve is discontinuous there); a degree-0 segment is a dot.
- * @param sink - a CanvasRenderingContext2D, a Path2D, or anything with moveTo, lineTo and
+ * @param sink - a canvas 2D context, a Path2D, or anything with moveTo, lineTo and
  *   bezierCurveTo
  * @throws {TypeError} when `curve` is not a Curve or `tolerance` is not a finite number
  * @throws {RangeError} when `tolerance` is not positive or the points have fewer than two
