@@ -228,15 +228,15 @@ ${page.embeds ? `<script type="module" src="${root}curve-lab.js"></script>\n` : 
 <a class="skip" href="#content">Skip to the content</a>
 <header class="site">
 <a class="site-name" href="${up}index.html">curvelab <span>documentation</span></a>
-<nav class="site-links" aria-label="Site"><a href="${root}index.html">Open the curve lab</a><a href="${root}embed-demo.html">Sample lecture page</a><a href="${up}api.html">API</a></nav>
+<nav class="site-links" aria-label="Site"><a href="${root}index.html">Open the curve lab</a><a href="${root}embed-demo.html">Sample lecture page</a><a href="${up}api.html">API</a><a class="to-pages" href="#pages">All pages</a></nav>
 </header>
 <div class="layout">
-<nav class="docs-nav" aria-label="Documentation">
-${navHtml}
-</nav>
 <main id="content">
 ${tocHtml ? page.html.replace(/(<\/h1>\n)/, `$1${tocHtml}\n`) : page.html}
 </main>
+<nav class="docs-nav" id="pages" aria-label="Documentation">
+${navHtml}
+</nav>
 </div>
 <footer class="site">
 <p>curvelab — the mathematics of Gleicher’s <cite>A Curve Tutorial for Introductory Computer Graphics</cite>, live. MIT licence.</p>
