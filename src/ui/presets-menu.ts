@@ -8,7 +8,7 @@
 import type { Preset } from "../state/presets.js";
 import type { LabContext } from "./context.js";
 import { h, nextId } from "./dom.js";
-import { menuKey } from "./menu-button.js";
+import { MenuPopup } from "./menu-button.js";
 import { presets } from "./on-demand.js";
 
 const GROUPS: Preset["group"][] = ["Figures", "Exercises", "Ideas"];
@@ -16,43 +16,27 @@ const GROUPS: Preset["group"][] = ["Figures", "Exercises", "Ideas"];
 export class PresetsMenu {
   readonly el: HTMLElement;
   readonly #app: LabContext;
-  readonly #button: HTMLButtonElement;
+  readonly #popup: MenuPopup;
   readonly #menu: HTMLElement;
   #items: HTMLButtonElement[] = [];
   /** The menu's text while the scenes are on their way, or after they failed to arrive. */
   readonly #status: HTMLElement;
   #filled = false;
-  readonly #outside = (e: Event) => {
-    if (!this.el.contains(e.composedPath()[0] as Node) && !e.composedPath().includes(this.el)) this.close();
-  };
 
   constructor(app: LabContext) {
     this.#app = app;
-    const id = nextId("cl-menu");
-    this.#button = h("button", { type: "button", class: "cl-btn cl-btn-menu", "aria-haspopup": "menu", "aria-expanded": "false", "aria-controls": id }, "Tutorial scenes");
+    const button = h("button", { type: "button", class: "cl-btn cl-btn-menu" }, "Tutorial scenes");
     this.#status = h("p", { class: "cl-menu-status", role: "status" }, "Loading the tutorial scenes…");
-    this.#menu = h("div", { class: "cl-menu", id, role: "menu", "aria-label": "Tutorial scenes", "aria-busy": "true", hidden: true }, this.#status);
-    this.el = h("div", { class: "cl-menu-wrap" }, this.#button, this.#menu);
+    this.#menu = h("div", { class: "cl-menu", role: "menu", "aria-label": "Tutorial scenes", "aria-busy": "true" }, this.#status);
+    this.#popup = new MenuPopup(button, this.#menu, { items: () => this.#items, opened: () => this.#opened(), focusIn: () => this.#focusCurrent() });
+    this.el = this.#popup.el;
     // Failures here are silent: opening the menu asks again and explains.
     const fetch = () => void presets.get().catch(() => {});
-    this.#button.addEventListener("pointerenter", fetch, { once: true });
-    this.#button.addEventListener("focus", fetch, { once: true });
+    button.addEventListener("pointerenter", fetch, { once: true });
+    button.addEventListener("focus", fetch, { once: true });
     const view = this.el.ownerDocument.defaultView;
     if (view?.requestIdleCallback) view.requestIdleCallback(fetch, { timeout: 3000 });
     else view?.setTimeout(fetch, 1000);
-    this.#button.addEventListener("click", () => (this.#menu.hidden ? this.open() : this.close()));
-    this.#button.addEventListener("keydown", (e) => {
-      if (e.key === "ArrowDown") {
-        e.preventDefault();
-        if (this.#menu.hidden) this.open();
-        else this.#focusCurrent();
-      } else if (e.key === "Escape" && !this.#menu.hidden) {
-        // Focus is still on the button while the scenes are on their way.
-        e.preventDefault();
-        this.close(true);
-      }
-    });
-    this.#menu.addEventListener("keydown", (e) => this.#key(e));
   }
 
   /** The groups of menu items, made once the scenes have arrived. */
@@ -89,9 +73,11 @@ export class PresetsMenu {
   }
 
   open(): void {
-    this.#menu.hidden = false;
-    this.#button.setAttribute("aria-expanded", "true");
-    this.el.ownerDocument.addEventListener("pointerdown", this.#outside, true);
+    this.#popup.open();
+  }
+
+  /** The menu is shown: focus the current scene, or fetch the scenes and say so meanwhile. */
+  #opened(): void {
     if (this.#filled) {
       this.#focusCurrent();
       return;
@@ -103,7 +89,7 @@ export class PresetsMenu {
       (m) => {
         if (!this.#filled) this.#fill(m.PRESETS);
         // Focus moves into the menu only if it is still open.
-        if (!this.#menu.hidden) this.#focusCurrent();
+        if (this.#popup.isOpen) this.#focusCurrent();
       },
       () => {
         this.#status.textContent = "The tutorial scenes could not be loaded: the connection may be down, or the site was updated since this page was opened. Reload the page to try again; your scene is kept.";
@@ -114,11 +100,7 @@ export class PresetsMenu {
   }
 
   close(focusButton = false): void {
-    if (this.#menu.hidden) return;
-    this.#menu.hidden = true;
-    this.#button.setAttribute("aria-expanded", "false");
-    this.el.ownerDocument.removeEventListener("pointerdown", this.#outside, true);
-    if (focusButton) this.#button.focus();
+    this.#popup.close(focusButton);
   }
 
   #pick(id: string): void {
@@ -126,11 +108,7 @@ export class PresetsMenu {
     this.#app.loadPreset(id);
   }
 
-  #key(e: KeyboardEvent): void {
-    menuKey(e, this.#items, (focusButton) => this.close(focusButton));
-  }
-
   destroy(): void {
-    this.el.ownerDocument.removeEventListener("pointerdown", this.#outside, true);
+    this.#popup.destroy();
   }
 }
