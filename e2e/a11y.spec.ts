@@ -242,7 +242,10 @@ test("the status region says where a control came to rest, the continuity at a j
 
   // Figure 2's third pair meets with C1 at t = 1; the joint is said when its point gets the focus.
   await loadPreset(page, "fig2-continuity");
+  await expect(live(page)).toHaveText(/^Loaded Figure 2/);
   await page.getByRole("group", { name: "Curves" }).getByRole("button").nth(2).click();
+  // The point buttons follow the selection on the next frame.
+  await settle(page);
   await page.getByRole("button", { name: "Control point 4", exact: true }).focus();
   await expect(live(page)).toHaveText("Joint at t = 1: C1");
   // Moving the next handle off the tangent line breaks it to C0, and undo brings C1 back.

@@ -24,6 +24,8 @@ export async function open(page: Page): Promise<void> {
 export async function loadPreset(page: Page, id: string): Promise<void> {
   await page.getByRole("button", { name: "Tutorial scenes" }).click();
   await page.locator(`[data-preset="${id}"]`).click();
+  // The lab is not ready from the click until the scene has arrived and been drawn.
+  await expect(page.locator(".cl-app").first()).toHaveAttribute("data-ready", "true", { timeout: 15_000 });
   await page.waitForTimeout(150);
 }
 

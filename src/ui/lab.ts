@@ -204,10 +204,15 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
       speech.say(text, o);
     },
     loadPreset(id) {
+      // Not ready until the scene has arrived and been drawn (the frame sets it back).
+      app.dataset.ready = "false";
       presets.get().then(
         (m) => {
           const p = m.findPreset(id);
-          if (!p || destroyed) return;
+          if (!p || destroyed) {
+            invalidate();
+            return;
+          }
           ui.playing = false;
           store.commit(p.scene(), { whole: true });
           watch.reset();
@@ -218,7 +223,9 @@ export function mountLab(root: HTMLElement | ShadowRoot, options: LabOptions = {
           ctx.announce(`Loaded ${p.title}`);
         },
         () => {
-          if (!destroyed) messages.show(loadFailed("The tutorial scenes", "presets"));
+          if (destroyed) return;
+          messages.show(loadFailed("The tutorial scenes", "presets"));
+          invalidate();
         },
       );
     },
