@@ -13,6 +13,9 @@ export default defineConfig({
   workers: 2,
   retries: 0,
   timeout: 60_000,
+  // A shared CI machine can be several times slower than a desk: waits for the page to catch
+  // up get room, and a check that is wrong still fails, only later.
+  expect: { timeout: 10_000 },
   reporter: [["list"], ["json", { outputFile: "reports/e2e.json" }]],
   use: {
     baseURL: `http://127.0.0.1:${PORT}`,
