@@ -168,3 +168,53 @@ test("an edit the family cannot build shows the library's message, keeps the las
   expect(await basisCells(page)).toEqual(cells);
   expect(errors).toEqual([]);
 });
+
+test("choosing the value already set is no undo step: Ctrl+Z then undoes the edit before it", async ({ page }) => {
+  const errors = watchErrors(page);
+  await open(page);
+  const alpha = page.getByLabel("Alpha");
+  const undoButton = page.getByRole("button", { name: "Undo" });
+  await expect(undoButton).toBeDisabled();
+  await alpha.fill("0.5");
+  await alpha.dispatchEvent("change");
+  await expect(undoButton).toBeEnabled();
+  // The same alpha, the ends and the curve type already chosen.
+  await alpha.fill("0.5");
+  await alpha.dispatchEvent("change");
+  const ends = await page.getByLabel("Ends").inputValue();
+  await page.getByLabel("Ends").selectOption(ends);
+  await page.getByLabel("Curve type").selectOption("catmullRom");
+  // A drag released where it began.
+  const a = await screenOf(page, "Control point 2");
+  await page.mouse.move(a.x, a.y);
+  await page.mouse.down();
+  await page.mouse.move(a.x + 40, a.y - 30, { steps: 4 });
+  await page.mouse.move(a.x, a.y, { steps: 4 });
+  await page.mouse.up();
+  await page.locator(".cl-view-main canvas").focus();
+  await page.keyboard.press("Control+z");
+  await settle(page);
+  await expect(alpha).toHaveValue("0");
+  await expect(undoButton).toBeDisabled();
+  await expect(page.getByRole("button", { name: "Redo" })).toBeEnabled();
+  expect(errors).toEqual([]);
+});
+
+test("a handle dragged away and back to where it was grabbed is no undo step, even where rounding would leave it a hair off", async ({ page }) => {
+  await open(page);
+  // Points off the grid give the Hermite tangents values whose sums and differences round.
+  for (const [i, d] of [[1, 13], [2, 7], [3, 11]] as const) {
+    const p = await screenOf(page, `Control point ${i + 1}`);
+    await drag(page, p, { x: p.x + d, y: p.y + d / 3 });
+  }
+  await page.getByLabel("Curve type").selectOption("hermite");
+  const a = await screenOf(page, "Tangent at point 3");
+  await page.mouse.move(a.x + 0.3, a.y + 0.7);
+  await page.mouse.down();
+  await page.mouse.move(a.x + 40, a.y - 30, { steps: 4 });
+  await page.mouse.move(a.x + 0.3, a.y + 0.7, { steps: 4 });
+  await page.mouse.up();
+  await page.locator(".cl-view-main canvas").focus();
+  await page.keyboard.press("Control+z");
+  await expect(page.getByLabel("Curve type")).toHaveValue("catmullRom");
+});

@@ -31,7 +31,19 @@ import { PointOverlay } from "./overlay.js";
 import type { Entry, Good } from "./store.js";
 
 type Gesture =
-  | { kind: "drag"; id: number; ci: number; handle: Handle; grab: Vec; linked: number[]; key: string }
+  | {
+      kind: "drag";
+      id: number;
+      ci: number;
+      handle: Handle;
+      grab: Vec;
+      linked: number[];
+      key: string;
+      /** Where the pointer went down, and the curves then: back there, the drag has changed nothing. */
+      x: number;
+      y: number;
+      curves: Scene["curves"];
+    }
   | { kind: "pan"; id: number; x: number; y: number; view: Scene["view"]; moved: boolean; insert: { ci: number; target: InsertTarget } | null }
   | { kind: "pinch"; d0: number; mid: Vec; view: Scene["view"] };
 
@@ -643,7 +655,7 @@ export class Editor {
         drag: { before: entries.map((en) => en.good?.curve ?? null), compareBefore: store.compare()?.good?.curve ?? null, point: handle.index, curve: ci, kind: handle.kind, linked },
         highlight: handle.input,
       });
-      this.#gesture = { kind: "drag", id: e.pointerId, ci, handle, grab: [handle.pos[0] - wx, handle.pos[1] - wy], linked, key: `drag:${++dragCount}` };
+      this.#gesture = { kind: "drag", id: e.pointerId, ci, handle, grab: [handle.pos[0] - wx, handle.pos[1] - wy], linked, key: `drag:${++dragCount}`, x: sx, y: sy, curves: store.scene.curves };
       return;
     }
     const insert = this.#app.readonly ? null : this.#hitInsert(scene, sx, sy, e.pointerType === "mouse" ? 8 : 16);
@@ -687,6 +699,11 @@ export class Editor {
     }
     if (e.pointerId !== g.id) return;
     if (g.kind === "drag") {
+      // Rounding would leave a handle brought back to its start a hair off, and so an undo step.
+      if (sx === g.x && sy === g.y) {
+        store.commit({ ...store.scene, curves: g.curves }, { key: g.key });
+        return;
+      }
       const [wx, wy] = toWorld(this.viewport(), sx, sy);
       const pos: Vec = [wx + g.grab[0], wy + g.grab[1]];
       let next = moveHandle(store.scene, g.ci, g.handle, pos);

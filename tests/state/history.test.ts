@@ -1,6 +1,6 @@
 import { describe, expect, it } from "vitest";
-import { canRedo, canUndo, commit, createHistory, HISTORY_LIMIT, redo, replace, seal, undo } from "../../src/state/history.js";
-import { movePoint, setT, setView, updateCurve } from "../../src/state/actions.js";
+import { canRedo, canUndo, commit, createHistory, HISTORY_LIMIT, redo, replace, sameDocument, seal, undo } from "../../src/state/history.js";
+import { movePoint, select, setFamily, setKnotPreset, setT, setView, updateCurve } from "../../src/state/actions.js";
 import { makeCurveState, makeScene } from "../../src/state/scene.js";
 
 const base = () => makeScene([makeCurveState("catmullRom", [[0, 0], [1, 2], [3, 3], [4, 0]])]);
@@ -94,5 +94,90 @@ describe("history", () => {
     h = undo(h);
     expect(h.present.curves.length).toBe(1);
     expect(h.present.selected).toBe(0);
+  });
+});
+
+describe("commits that leave the document as it is", () => {
+  /** A history with one real edit (tension 0.5) undone and redone, so that it has a step and can have a redo branch. */
+  const edited = () => commit(createHistory(base()), updateCurve(base(), 0, { tension: 0.5 }));
+
+  it("the value already set, chosen again, adds no step and keeps the redo branch", () => {
+    let h = edited();
+    h = commit(h, updateCurve(h.present, 0, { tension: 0.5 }), { key: "set:0:tension:1" });
+    expect(h.past.length).toBe(1);
+    h = undo(h);
+    expect(h.present.curves[0]!.tension).toBe(0);
+    h = commit(h, updateCurve(h.present, 0, { ends: h.present.curves[0]!.ends }));
+    expect(h.past.length).toBe(0);
+    expect(canRedo(h)).toBe(true);
+    expect(redo(h).present.curves[0]!.tension).toBe(0.5);
+  });
+
+  it("choosing the family already set, a same number typed again and a knot preset already in place are no steps", () => {
+    const s0 = makeScene([makeCurveState("bspline", [[0, 0], [1, 2], [3, 3], [4, 0], [6, 1]], { bsplineEnds: "clamped" })]);
+    let h = commit(createHistory(s0), movePoint(s0, 0, 0, [0.5, 0]));
+    const steps = h.past;
+    h = commit(h, setFamily(h.present, 0, "bspline"));
+    h = commit(h, updateCurve(h.present, 0, { order: 4 }));
+    h = commit(h, setKnotPreset(h.present, 0, "clamped"));
+    expect(h.past).toBe(steps);
+    // Undo then undoes the real edit before them.
+    expect(undo(h).present.curves[0]!.points[0]).toEqual([0, 0]);
+    // A preset that does change the knots is a step.
+    expect(commit(h, setKnotPreset(h.present, 0, "uniform")).past.length).toBe(2);
+  });
+
+  it("an equal scene takes the place of the present one, so selection and display fields it carries are kept", () => {
+    let h = edited();
+    const next = setView(select(updateCurve(h.present, 0, { tension: 0.5 }), 0, 2), { x: 1, y: 1, zoom: 7 });
+    h = commit(h, next);
+    expect(h.past.length).toBe(1);
+    expect(h.present).toBe(next);
+  });
+
+  it("a drag released where it began adds no step and keeps the redo branch", () => {
+    let h = undo(edited());
+    const key = "drag:7";
+    for (const p of [[2, 2], [5, 1], [1, 2]] as const) h = commit(h, movePoint(h.present, 0, 1, p), { key });
+    h = seal(h);
+    expect(h.past.length).toBe(0);
+    expect(h.future.length).toBe(1);
+    expect(redo(h).present.curves[0]!.tension).toBe(0.5);
+    // Away, back and away again: one step, as before.
+    h = createHistory(base());
+    for (const p of [[2, 2], [1, 2], [3, 3]] as const) h = commit(h, movePoint(h.present, 0, 1, p), { key });
+    expect(h.past.length).toBe(1);
+    expect(undo(h).present.curves[0]!.points[1]).toEqual([1, 2]);
+  });
+
+  it("a drag back to its start at the history limit gives back the oldest step", () => {
+    let h = createHistory(base());
+    for (let k = 0; k < HISTORY_LIMIT; k++) h = commit(h, movePoint(h.present, 0, 0, [k + 1, 0]));
+    const full = h;
+    h = commit(h, movePoint(h.present, 0, 0, [-5, -5]), { key: "drag:8" });
+    expect(h.past.length).toBe(HISTORY_LIMIT);
+    h = commit(h, movePoint(h.present, 0, 0, [HISTORY_LIMIT, 0]), { key: "drag:8" });
+    expect(h.past).toBe(full.past);
+  });
+
+  it("a whole-scene commit of the same scene adds no step; one that only moves the view is undone in full", () => {
+    let h = edited();
+    h = commit(h, JSON.parse(JSON.stringify(h.present)), { whole: true });
+    expect(h.past.length).toBe(1);
+    const moved = setView(h.present, { x: 0, y: 0, zoom: 5 });
+    const preset = JSON.parse(JSON.stringify(h.present));
+    h = commit(replace(h, moved), preset, { whole: true });
+    expect(h.past.length).toBe(2);
+    expect(undo(h).present.view).toEqual({ x: 0, y: 0, zoom: 5 });
+  });
+
+  it("sameDocument compares the curves and the preset, not the selection or the display fields", () => {
+    const s = base();
+    expect(sameDocument(s, setT(setView(select(s, 0, 1), { x: 9, y: 9, zoom: 9 }), 0.1))).toBe(true);
+    expect(sameDocument(s, setView(s, { x: 9, y: 9, zoom: 9 }), true)).toBe(false);
+    expect(sameDocument(s, { ...s, preset: "hermite" })).toBe(false);
+    expect(sameDocument(s, movePoint(s, 0, 0, [-0, 0]))).toBe(true);
+    expect(sameDocument(s, movePoint(s, 0, 0, [0, 1e-12]))).toBe(false);
+    expect(sameDocument(s, updateCurve(s, 0, { color: "#c00" }))).toBe(false);
   });
 });

@@ -4,7 +4,9 @@
  * undo and redo), each applied the way the UI applies it — the same action functions,
  * committed to the undo history with the same keys, whole-scene flags and seals — checked
  * after every step against a model that is nothing but a list of committed scenes and a
- * cursor into it.
+ * cursor into it. A gesture whose end leaves the document as it was (the same value chosen
+ * again, a drag released where it began) is no step in the model: only the scene on screen
+ * changes, and the steps to redo stay.
  *
  * After every command: the real history agrees with the model (present scene, steps to undo
  * and to redo), its length stays within HISTORY_LIMIT, the Store wrapper the app uses holds
@@ -93,6 +95,21 @@ function keepDisplay(target: Scene, now: Scene): Scene {
   const out = { ...target } as Record<string, unknown>;
   for (const f of DISPLAY) out[f] = now[f];
   return out as unknown as Scene;
+}
+
+/**
+ * Whether an undo step from `a` to `b` would change anything undo restores: the fields other
+ * than the selection and, unless the step is whole, the display fields. Written out here too.
+ */
+function sameDocument(a: Scene, b: Scene, whole: boolean): boolean {
+  const strip = (s: Scene) => {
+    const out = { ...s } as Record<string, unknown>;
+    delete out.selected;
+    delete out.selectedPoint;
+    if (!whole) for (const f of DISPLAY) delete out[f];
+    return out;
+  };
+  return same(strip(a), strip(b));
 }
 
 /** An edit in the model: everything after the cursor is dropped, the oldest beyond the limit too. */
@@ -194,16 +211,19 @@ let gestureSeq = 0;
  */
 function gesture(m: Model, r: Real, edits: readonly Edit[], options: { key?: string; whole?: boolean } = {}): void {
   const commitOptions: CommitOptions = { key: options.key ?? null, whole: options.whole ?? false };
-  let merged: History["past"] | null = null;
+  const base = r.h.past;
+  let away: History["past"] | null = null;
   for (const f of edits) {
     const next = f(r.h.present);
-    const before = r.h;
     r.h = commit(r.h, next, commitOptions);
     r.store.commit(f(r.store.scene), commitOptions);
-    if (options.key !== undefined && before.present !== r.h.present) {
-      // Memory stays flat during a drag: after its first step, a commit reuses the same past.
-      if (merged) expect(r.h.past).toBe(merged);
-      merged = r.h.past;
+    if (options.key === undefined) continue;
+    // Memory stays flat during a drag: while it is away from where it began, its commits reuse
+    // one past; back at the start, the past is the one it began with.
+    if (r.h.past === base) away = null;
+    else {
+      if (away) expect(r.h.past).toBe(away);
+      away = r.h.past;
     }
   }
   if (options.key !== undefined) {
@@ -212,7 +232,9 @@ function gesture(m: Model, r: Real, edits: readonly Edit[], options: { key?: str
   }
   const s0 = present(m);
   const s = edits.reduce((acc, f) => f(acc), s0);
-  if (s !== s0) modelCommit(m, s, commitOptions.whole === true);
+  const whole = commitOptions.whole === true;
+  if (sameDocument(s, s0, whole)) m.states[m.cursor] = s;
+  else modelCommit(m, s, whole);
 }
 
 /** A change that is not an edit (selection, view, slider, overlays). */
@@ -484,7 +506,41 @@ const view = fc
       }),
   );
 
+/**
+ * Edits that leave the document as it is: a setting chosen again, the knot preset already in
+ * place, a drag back to where it began, the same scene loaded again. None is a step.
+ */
+const again = fc.record({ c: n, p: n, op: fc.constantFrom("tension", "ends", "knots", "dragBack", "reload"), path: fc.array(pos, { maxLength: 4 }) }).map(
+  ({ c, p, op, path }) =>
+    new Cmd(`again(${c}, ${p}, ${op}, ${str(path)})`, (m, r) => {
+      const s0 = r.h.present;
+      const ci = curveOf(s0, c), pi = pointOf(s0, ci, p);
+      const cur = s0.curves[ci];
+      if (!cur) return gesture(m, r, [(s) => s]);
+      switch (op) {
+        case "tension":
+          return gesture(m, r, [(s) => updateCurve(s, ci, { tension: cur.tension })], { key: `set:${ci}:tension:${++gestureSeq}` });
+        case "ends":
+          return gesture(m, r, [(s) => updateCurve(s, ci, { ends: cur.ends })]);
+        case "knots": {
+          const preset = cur.bsplineEnds === "clamped" || cur.bsplineEnds === "closed" ? cur.bsplineEnds : "uniform";
+          return gesture(m, r, [(s) => setKnotPreset(s, ci, preset)]);
+        }
+        case "dragBack": {
+          const start = cur.points[pi];
+          const back = start ? [start[0], start[1]] : [0, 0];
+          return gesture(m, r, [...path, back].map((q) => (s: Scene) => movePoint(s, ci, pi, q)), { key: `drag:${++gestureSeq}` });
+        }
+        default: {
+          const copy = JSON.parse(JSON.stringify(s0)) as Scene;
+          return gesture(m, r, [() => copy], { whole: true });
+        }
+      }
+    }),
+);
+
 const EDITS = [
+  { arbitrary: again, weight: 2 },
   { arbitrary: dragPoint, weight: 4 },
   { arbitrary: dragVector, weight: 1 },
   { arbitrary: addPoint, weight: 2 },
