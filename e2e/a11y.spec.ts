@@ -366,9 +366,14 @@ test("prefers-reduced-motion: reduce turns play off and nothing in the app anima
   await play.click();
   await page.waitForTimeout(400);
   expect(await tFraction(page)).not.toBe(t0);
-  // Asking for reduced motion while it plays stops it.
+  // Asking for reduced motion while it plays stops it. The focus, on Pause, goes to the t
+  // slider beside it (not to the page) and the status region says why it stopped.
+  await expect(page.getByRole("button", { name: "Pause" })).toBeFocused();
   await page.emulateMedia({ reducedMotion: "reduce" });
   await expect(page.getByRole("button", { name: "Play" })).toBeDisabled();
+  await expect(page.getByLabel("Parameter t")).toBeFocused();
+  expect(await page.evaluate(() => document.activeElement === document.querySelector(".cl-app .cl-t-slider"))).toBe(true);
+  await expect(page.locator(".cl-app .cl-sr[role=status]")).toHaveText("Animation stopped: reduced motion is on.");
   const t1 = await tFraction(page);
   await page.waitForTimeout(400);
   expect(await tFraction(page)).toBe(t1);

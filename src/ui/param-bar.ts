@@ -31,7 +31,16 @@ export class ParamBar {
   /** The system asks for reduced motion: play is off (the slider still moves t by hand). */
   readonly #calm: MediaQueryList | null = typeof matchMedia === "function" ? matchMedia("(prefers-reduced-motion: reduce)") : null;
   readonly #calmChange = () => {
-    if (this.#calm?.matches && this.#app.ui.playing) this.#toggle();
+    if (this.#calm?.matches) {
+      const playing = this.#app.ui.playing;
+      // Play is about to be disabled: the keyboard focus on it moves to the slider beside it
+      // rather than falling back to the page.
+      const focused = this.#play.matches(":focus");
+      if (focused) this.#slider.focus();
+      if (playing) this.#toggle();
+      if (playing) this.#app.announce("Animation stopped: reduced motion is on.", { key: "play" });
+      else if (focused) this.#app.announce("Play is off: reduced motion is on.", { key: "play" });
+    }
     this.#synced = [];
     this.#app.invalidate();
   };
