@@ -3,6 +3,7 @@
  * iframe page.
  */
 import { expect, test, type Locator, type Page } from "@playwright/test";
+import { encodeState, LIMITS, makeCurveState, makeScene } from "../src/state/index.js";
 import { inked, watchErrors } from "./helpers.js";
 
 type Lab = HTMLElement & { state: string; started: boolean };
@@ -282,4 +283,53 @@ test("Ctrl+Z undoes in the embed that has focus, and only there", async ({ page 
   await page.keyboard.press("Control+z");
   await expect.poll(() => x(cardinal)).toBe(c0);
   expect(await x(hermite)).toBe(h1);
+});
+
+/**
+ * Counts the decodes of each state text: the page's codec module is served with decodeState
+ * wrapped, so that every call the element makes is recorded.
+ */
+async function countDecodes(page: Page): Promise<void> {
+  await page.route(/\/src\/state\/codec\.ts(\?.*)?$/, async (route) => {
+    const res = await route.fetch();
+    const js = await res.text();
+    if (!js.includes("export function decodeState(")) throw new Error("the codec module no longer declares decodeState as expected");
+    const body =
+      js.replace("export function decodeState(", "function decodeStateCounted(") +
+      "\nexport function decodeState(text) { (globalThis.__decodes ??= []).push(text); return decodeStateCounted(text); }\n";
+    await route.fulfill({ response: res, body });
+  });
+}
+const decodesOf = (page: Page, text: string) => page.evaluate((t) => ((globalThis as unknown as { __decodes?: unknown[] }).__decodes ?? []).filter((x) => x === t).length, text);
+
+test("a large state is decoded once: given before the embed starts, and given to a running embed", async ({ page }) => {
+  const errors = watchErrors(page);
+  // As many points as a scene may hold, at scattered places on the link's 1/100 grid.
+  const big = (seed: number) => {
+    let r = seed;
+    const next = () => ((r = (r * 1103515245 + 12345) % 2147483648) % 200_000_001) / 100 - LIMITS.coordinate;
+    return encodeState(makeScene(Array.from({ length: LIMITS.curves }, () => makeCurveState("polyline", Array.from({ length: LIMITS.points }, () => [next(), next()] as [number, number])))));
+  };
+  const first = big(1), second = big(2);
+  expect(first.length).toBeGreaterThan(100_000);
+  await countDecodes(page);
+  await page.goto("/embed-demo.html");
+  await expect(page.locator("curve-lab").first()).toBeVisible();
+  await page.evaluate((state) => {
+    const el = document.createElement("curve-lab");
+    el.id = "big";
+    el.setAttribute("state", state);
+    document.querySelector("article")!.prepend(el);
+    window.scrollTo(0, 0);
+  }, first);
+  const el = page.locator("#big");
+  await expect(el.locator(".cl-app")).toHaveAttribute("data-ready", "true");
+  await expect(el.locator("button.cl-pt-point")).toHaveCount(LIMITS.points);
+  expect(await decodesOf(page, first)).toBe(1);
+  const x0 = await el.getByRole("button", { name: "Control point 2", exact: true }).getAttribute("data-x");
+  await el.evaluate((e, s) => e.setAttribute("state", s), second);
+  await expect.poll(() => el.getByRole("button", { name: "Control point 2", exact: true }).getAttribute("data-x")).not.toBe(x0);
+  await expect(el.locator(".cl-app")).toHaveAttribute("data-ready", "true");
+  expect(await decodesOf(page, second)).toBe(1);
+  expect(errors).toEqual([]);
 });

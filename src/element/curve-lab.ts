@@ -183,6 +183,12 @@ export class CurveLabElement extends Base {
   #touched = false;
   /** Whether a change since the last announcement came after the reader touched the lab. */
   #news = false;
+  /**
+   * The last non-empty `state` read and what it resolved to, so that a new state is decoded
+   * once: checked when it arrives, titled in the placeholder and shown when the lab starts.
+   * Dropped once the lab shows it.
+   */
+  #decoded: { state: string; result: Resolved } | null = null;
 
   constructor() {
     super();
@@ -247,7 +253,7 @@ export class CurveLabElement extends Base {
         if (value !== null && value === this.#emitted) return;
         // A running lab given a state it cannot show keeps the scene on screen and says why.
         if (this.#lab && this.#phase === "running" && value !== null && value.trim() !== "") {
-          const r = decodeState(value);
+          const r = this.#resolve();
           if (!r.ok) {
             this.#lab.notify({ kind: "error", id: "state", title: "The new scene could not be shown.", text: `${r.error} The scene on screen is unchanged.` });
             return;
@@ -262,6 +268,15 @@ export class CurveLabElement extends Base {
     }
     if (this.#phase === "running") this.#restart();
     else if (this.#phase === "waiting") this.#placeholder();
+  }
+
+  /** resolveScene of the element's attributes, a non-empty state decoded only when it is new. */
+  #resolve(): Resolved {
+    const state = this.getAttribute("state");
+    const preset = this.getAttribute("preset");
+    if (state === null || state.trim() === "") return resolveScene(state, preset);
+    if (this.#decoded?.state !== state) this.#decoded = { state, result: resolveScene(state, preset) };
+    return this.#decoded.result;
   }
 
   #appUrl(): string | null {
@@ -298,7 +313,7 @@ export class CurveLabElement extends Base {
     const hasOwn = (this.textContent ?? "").trim() !== "" || this.children.length > 0;
     if (hasOwn) box.append(document.createElement("slot"));
     else {
-      const r = presets.now() || !this.#needsPresets() ? resolveScene(this.getAttribute("state"), this.getAttribute("preset")) : null;
+      const r = presets.now() || !this.#needsPresets() ? this.#resolve() : null;
       const title = document.createElement("p");
       title.className = "ce-title";
       title.textContent = r?.ok && r.scene ? sceneTitle(r.scene) : "Interactive curve";
@@ -358,7 +373,8 @@ export class CurveLabElement extends Base {
     let warnings: readonly string[] = [];
     let fit = false;
     if (!scene) {
-      const r = resolveScene(this.getAttribute("state"), this.getAttribute("preset"));
+      const r = this.#resolve();
+      this.#decoded = null;
       if (!r.ok) {
         this.#emitted = null;
         this.#error(r.error);
