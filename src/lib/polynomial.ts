@@ -6,7 +6,7 @@
  */
 import type { Curve, Segment } from "./types.js";
 import { eye } from "./matrix.js";
-import { bounded, finite, integer, points } from "./validate.js";
+import { bounded, finite, inDomain, integer, points } from "./validate.js";
 
 /** One segment as a family describes it. */
 export interface PieceSpec {
@@ -182,13 +182,8 @@ export class PolyCurve implements Curve {
     const n = b.length - 1;
     finite(t, "t");
     const lo = b[0]!, hi = b[n]!;
-    if (t < lo || t > hi) {
-      // Outside by rounding only: accepted (and clamped by local).
-      const eps = 1e-12 * Math.max(1, Math.abs(lo), Math.abs(hi));
-      if (t < lo - eps || t > hi + eps) {
-        throw new RangeError(`t = ${t} is outside the curve's domain [${lo}, ${hi}]`);
-      }
-    }
+    // Outside by rounding only: accepted (and clamped by local).
+    if (t < lo || t > hi) inDomain(t, lo, hi, 1e-12 * Math.max(1, Math.abs(lo), Math.abs(hi)));
     if (t >= b[n - 1]!) return n - 1;
     if (t < b[1]!) return 0;
     return bisect(b, t, 1, n - 1);

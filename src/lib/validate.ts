@@ -14,6 +14,16 @@ export function finite(x: unknown, what: string): number {
 }
 
 /**
+ * Checks a parameter against a curve's domain [lo, hi]: a finite number at most `eps` outside
+ * it (a rounding error), returned clamped into it.
+ */
+export function inDomain(t: unknown, lo: number, hi: number, eps: number): number {
+  const v = finite(t, "t");
+  if (v < lo - eps || v > hi + eps) throw new RangeError(`t = ${v} is outside the curve's domain [${lo}, ${hi}]`);
+  return Math.min(Math.max(v, lo), hi);
+}
+
+/**
  * The most numbers a call allocates for its result, 2²⁴ (128 MB of doubles), and so the
  * largest count any argument may ask for: a larger one is refused rather than allocated.
  */

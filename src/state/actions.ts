@@ -338,11 +338,12 @@ export function insertKnotAt(scene: Scene, ci: number, t: number): Scene {
     if (!knotsEditable(c) || c.points.length >= LIMITS.points) return c;
     try {
       const knots = bsplineKnots(c);
-      let r = boehmInsert(c.points, { order: c.order, knots }, t);
-      // The library takes a t a rounding error outside the domain; the knot itself goes at the
-      // domain's end, or the knot vector would decrease.
+      // A t just outside the domain (a pointer at its end, a rounded value: within 1e-12 of the
+      // domain's scale, as curves evaluate) goes at the domain's end; further out it is refused.
       const lo = knots[c.order - 1]!, hi = knots[c.points.length]!;
-      if (t < lo || t > hi) r = boehmInsert(c.points, { order: c.order, knots }, clamp(t, lo, hi));
+      const eps = 1e-12 * Math.max(1, Math.abs(lo), Math.abs(hi));
+      if (!(t >= lo - eps && t <= hi + eps)) return c;
+      const r = boehmInsert(c.points, { order: c.order, knots }, clamp(t, lo, hi));
       return { ...c, points: r.points.map(vec), knots: r.knots, bsplineEnds: "custom" as BSplineEnds };
     } catch {
       return c;

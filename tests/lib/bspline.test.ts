@@ -302,6 +302,37 @@ describe("insertKnot", () => {
     expect(() => insertKnot(pts, options, 1, 4)).toThrow(/multiplicity/);
     expect(() => insertKnot(pts, options, 3.5)).toThrow(RangeError);
   });
+
+  it("takes a t a rounding error outside the domain as the domain's end, and refuses one further out", () => {
+    // Uniform knots 0 … 8 of order 3: the domain is [2, 6], neither end a knot of full multiplicity.
+    const u = { order: 3, knots: [0, 1, 2, 3, 4, 5, 6, 7, 8] };
+    const curve = bspline(pts, u);
+    expect(curve.domain).toEqual([2, 6]);
+    const below = 2 - 2 ** -52; // the double just below 2
+    const above = 6 + 2 ** -50; // the double just above 6
+    for (const [t, end] of [[below, 2], [above, 6]] as const) {
+      const r = insertKnot(pts, u, t);
+      expect(r.knots).toEqual([...u.knots.slice(0, end + 1), end, ...u.knots.slice(end + 1)]);
+      for (let i = 1; i < r.knots.length; i++) expect(r.knots[i]!).toBeGreaterThanOrEqual(r.knots[i - 1]!);
+      const after = bspline(r.points, { order: 3, knots: r.knots });
+      expect(after.domain).toEqual([2, 6]);
+      for (const s of linspace(2, 6, 17)) expectClose(after.point(s), curve.point(s), 1e-12, `insert ${t} at ${s}`);
+    }
+    // Beyond a few ulps it is an error naming t and the domain, even where a curve's own
+    // evaluation would still absorb the difference (1e-13 is within its 1e-12 tolerance).
+    for (const t of [6 + 1e-13, 2 - 1e-13, 6.5, -1e300]) {
+      expect(() => insertKnot(pts, u, t)).toThrow(RangeError);
+      expect(() => insertKnot(pts, u, t)).toThrow(/^t = .* is outside the curve's domain \[2, 6\]$/);
+    }
+    // On a domain far from 0 the tolerance scales with it.
+    const far = { order: 3, knots: u.knots.map((k) => k + 1e6) };
+    expect(insertKnot(pts, far, 1e6 + 6 + 1e-10).knots[7]).toBe(1e6 + 6);
+    expect(() => insertKnot(pts, far, 1e6 + 6 + 1e-8)).toThrow(/domain \[1000002, 1000006\]/);
+    // Not a finite number: a TypeError naming t.
+    for (const t of [NaN, Infinity, -Infinity]) expect(() => insertKnot(pts, u, t)).toThrow(TypeError);
+    expect(() => insertKnot(pts, u, NaN)).toThrow(/^t must be a finite number, got NaN$/);
+    expect(() => insertKnot(pts, u, "3" as never)).toThrow(/^t must be a number, got "3"$/);
+  });
 });
 
 describe("closedBspline and the knot builders", () => {

@@ -270,6 +270,17 @@ describe("hostile input: the cases that must not hang or allocate gigabytes", ()
     ["spanBasis on an empty span", () => lib.spanBasis([0, 0, 0, 0, 0, 0, 0, 0], 4, 3), "value"],
     ["spanBasis outside the knot vector", () => lib.spanBasis([0, 1, 2, 3, 4, 5, 6, 7], 4, 5), /j must be at most 3, got 5/],
   ]);
+  const square = [[0, 0], [1, 0], [1, 1], [0, 1], [0, 2]];
+  const uniform = { order: 3, knots: [0, 1, 2, 3, 4, 5, 6, 7] }; // domain [2, 5]
+  examples(["insertKnot"], "t at and beyond the domain's ends", [
+    ["a t one ulp past the end is the end", () => void expect(lib.insertKnot(square, uniform, 5 + 2 ** -50).knots).toEqual([0, 1, 2, 3, 4, 5, 5, 6, 7]), "value"],
+    ["a t one ulp before the start is the start", () => void expect(lib.insertKnot(square, uniform, 2 - 2 ** -52).knots).toEqual([0, 1, 2, 2, 3, 4, 5, 6, 7]), "value"],
+    ["a t 1e-13 past the end", () => lib.insertKnot(square, uniform, 5 + 1e-13), /^t = 5\.0000000000001 is outside the curve's domain \[2, 5\]$/],
+    ["a t of -1e300", () => lib.insertKnot(square, uniform, -1e300), /^t = -1e\+300 is outside the curve's domain \[2, 5\]$/],
+    ["a t of NaN", () => lib.insertKnot(square, uniform, NaN), /^t must be a finite number, got NaN$/],
+    ["a t of Infinity", () => lib.insertKnot(square, uniform, Infinity), /^t must be a finite number, got Infinity$/],
+    ["a t that is not a number", () => lib.insertKnot(square, uniform, any(null)), /^t must be a number, got null$/],
+  ]);
   const pts = (n: number) => Array.from({ length: n }, (_, i) => [i, (i * 7) % 3]);
   const million = pts(1e6);
   examples(["sample", "sampleByLength", "identity", "taylorConstraints", "bezierBasis", "elevateBezier", "uniformKnots", "clampedKnots", "binomial", "bernstein", "closedBspline"], "huge counts are refused", [

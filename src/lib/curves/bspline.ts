@@ -11,7 +11,7 @@ import type { Point } from "../types.js";
 import { familyBasis, taylorConstraints } from "../constraints.js";
 import { BERNSTEIN_ABOVE, PolyCurve, bisect, type PieceSpec } from "../polynomial.js";
 import { eye } from "../matrix.js";
-import { describe, finite, integer, points as checkPoints } from "../validate.js";
+import { describe, finite, inDomain, integer, points as checkPoints } from "../validate.js";
 
 /**
  * The highest B-spline order: a span of order d above 5 costs ~d⁴ operations (its Bézier
@@ -343,13 +343,16 @@ export function deBoor(points: readonly Point[], options: BSplineOptions, t: num
 
 /**
  * Boehm's knot insertion: the same curve with the knot t added `times` times, one more
- * control point each time. t must lie in the domain, and no knot may end up with
+ * control point each time. t must lie in the domain [u_{d−1}, u_n]; a t outside it by no more
+ * than a rounding error (4ε · max(|u_{d−1}|, |u_n|), a few ulps of the larger end) is taken as
+ * that end, so the knot vector never decreases. No knot may end up with
  * multiplicity above the order.
  * @param t - the new knot, in the domain
  * @param times - how many times to insert it, an integer ≥ 0 (default 1)
  * @throws {TypeError} or {RangeError} for the inputs `bspline` rejects
- * @throws {RangeError} when `t` is outside the domain or the knot's multiplicity would exceed the
- *   order
+ * @throws {TypeError} when `t` is not a finite number, or `times` is not an integer
+ * @throws {RangeError} when `t` is outside the domain by more than rounding (the message names
+ *   `t` and the domain), `times` is negative, or the knot's multiplicity would exceed the order
  */
 export function insertKnot(
   points: readonly Point[],
@@ -357,8 +360,9 @@ export function insertKnot(
   t: number,
   times = 1,
 ): { points: number[][]; knots: number[] } {
-  const curve = bspline(points, options);
-  curve.locate(t);
+  const [lo, hi] = bspline(points, options).domain;
+  // The scale is the larger end: hi − lo is at most twice that, and may overflow.
+  t = inDomain(t, lo, hi, 4 * Number.EPSILON * Math.max(Math.abs(lo), Math.abs(hi)));
   integer(times, "times", 0);
   const d = options.order;
   const p = d - 1;
