@@ -38,10 +38,10 @@ export function arcLength(curve: Curve, t0?: number, t1?: number): number {
   const b = t1 === undefined ? d1 : finite(t1, "t1");
   if (b < a) return -arcLength(curve, b, a);
   const tab = table(c);
-  if (a === d0 && b === d1) return tab.cumulative[c.segments]! * tab.unit;
+  if (a === d0 && b === d1) return tab.cum[c.segments]! * tab.unit;
   const sa = c.locate(a), sb = c.locate(b);
   const ua = c.local(sa, a), ub = c.local(sb, b);
-  return tab.unit * (sa === sb ? tab.length(sa, ua, ub) : tab.length(sa, ua, 1) + (tab.cumulative[sb]! - tab.cumulative[sa + 1]!) + tab.length(sb, 0, ub));
+  return tab.unit * (sa === sb ? tab.length(sa, ua, ub) : tab.length(sa, ua, 1) + (tab.cum[sb]! - tab.cum[sa + 1]!) + tab.length(sb, 0, ub));
 }
 
 /**
@@ -55,19 +55,19 @@ export function arcLength(curve: Curve, t0?: number, t1?: number): number {
 export function parameterAtLength(curve: Curve, s: number): number {
   const c = toPolyCurve(curve);
   const tab = table(c);
-  const total = tab.cumulative[c.segments]!;
+  const total = tab.cum[c.segments]!;
   const eps = 1e-12 * Math.max(total, 1e-300);
   // Lengths in the table's unit (see SegmentLengths.unit).
   const v = finite(s, "s") / tab.unit;
   if (v < -eps || v > total + eps) throw new RangeError(`s = ${s} is outside [0, ${total * tab.unit}], the curve's length`);
   const target = Math.min(Math.max(v, 0), total);
-  const k = segmentOfLength(tab.cumulative, target);
-  const segLen = tab.cumulative[k + 1]! - tab.cumulative[k]!;
-  const u = segLen > 0 ? tab.invert(k, target - tab.cumulative[k]!, 0, 0, segLen, 1e-14) : 0;
+  const k = segmentOfLength(tab.cum, target);
+  const segLen = tab.cum[k + 1]! - tab.cum[k]!;
+  const u = segLen > 0 ? tab.invert(k, target - tab.cum[k]!, 0, 0, segLen, 1e-14) : 0;
   return c.breaks[k]! + u * (c.breaks[k + 1]! - c.breaks[k]!);
 }
 
-/** The segment whose cumulative-length range holds s (the last one for s = total). */
+/** The segment whose cum-length range holds s (the last one for s = total). */
 function segmentOfLength(cum: ArrayLike<number>, s: number): number {
   const n = cum.length - 1;
   if (s >= cum[n]!) {
@@ -93,18 +93,18 @@ export function sampleByLength(curve: Curve, count: number, out?: Float64Array):
   integer(count, "count", 2, MAX_LENGTH_SAMPLES);
   const res = buffer(out, count * dim, `${count} points of dimension ${dim}`);
   const tab = table(c);
-  const total = tab.cumulative[c.segments]!;
+  const total = tab.cum[c.segments]!;
   // Walk the segments once: each target starts from the previous solution.
   let k = 0, u = 0, l = 0; // l = length from the start of segment k to u
   for (let i = 0; i < count; i++) {
     const target = i === count - 1 ? total : (total * i) / (count - 1);
-    while (k < c.segments - 1 && target >= tab.cumulative[k + 1]!) {
+    while (k < c.segments - 1 && target >= tab.cum[k + 1]!) {
       k++;
       u = 0;
       l = 0;
     }
-    const segLen = tab.cumulative[k + 1]! - tab.cumulative[k]!;
-    const local = Math.min(target - tab.cumulative[k]!, segLen);
+    const segLen = tab.cum[k + 1]! - tab.cum[k]!;
+    const local = Math.min(target - tab.cum[k]!, segLen);
     if (i === count - 1) u = 1;
     else if (segLen > 0 && local > l) {
       // 1e-12 of the segment in length is far inside the promised 1e-9 of the curve.

@@ -4,7 +4,7 @@
  * its segments with these three functions.
  */
 import type { Constraint, Matrix } from "./types.js";
-import { eye, firstDependentRow, product, solve } from "./matrix.js";
+import { eye, firstDependentRow, product, solve, zeros } from "./matrix.js";
 import { powerRow } from "./polynomial.js";
 import { MAX_DEGREE, bounded, describe, finite, integer, points } from "./validate.js";
 
@@ -176,7 +176,7 @@ export function blending(basis: Matrix, u: number, derivative = 0): number[] {
   integer(derivative, "derivative", 0);
   const rows = basis.length;
   const cols = rows === 0 ? 0 : basis[0]!.length;
-  const out = new Array<number>(cols).fill(0);
+  const out = zeros(cols);
   const w = powerRow(rows, u, derivative);
   for (let r = derivative; r < rows; r++) {
     const br = basis[r]!;

@@ -8,7 +8,7 @@ import { composeBasis } from "./constraints.js";
 import { solve } from "./matrix.js";
 import { bezierBasis } from "./curves/bezier.js";
 import { spanBasis } from "./curves/bspline.js";
-import { sharedHermiteBasis } from "./curves/hermite.js";
+import { hermiteBasis, sharedHermiteBasis } from "./curves/hermite.js";
 import type { Point } from "./types.js";
 import { bounded, finite, oneOf, points as checkPoints } from "./validate.js";
 
@@ -34,7 +34,7 @@ export function cubicBasis(form: CubicForm, tension = 0): number[][] {
   const f = oneOf(form, "form", CUBIC_FORMS, "hermite");
   switch (f) {
     case "hermite":
-      return sharedHermiteBasis().map((r) => r.slice());
+      return hermiteBasis();
     case "bezier":
       return bezierBasis(3);
     case "bspline":

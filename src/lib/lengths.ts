@@ -15,8 +15,9 @@
  * expanded |f′|², which loses half the digits near a cusp); for planar segments of degree ≤ 3
  * around the centre of each pair of nodes, so that one pair shares most of the arithmetic.
  */
-import { PolyCurve } from "./polynomial.js";
+import { makeCurve, type PolyCurve } from "./polynomial.js";
 import { gaussRule } from "./gauss.js";
+import { zeros } from "./matrix.js";
 import { rootsIn } from "./roots.js";
 
 /**
@@ -42,8 +43,8 @@ let trusted = false;
 
 /** Per-curve lengths: segment by segment, local u ∈ [0, 1]. */
 export class SegmentLengths {
-  /** cumulative[k]: the length of segments 0 … k − 1; cumulative[segments]: the total; in `unit`s. */
-  declare readonly cumulative: number[];
+  /** Cumulative lengths: cum[k] of segments 0 … k − 1, cum[segments] the total; in `unit`s. */
+  declare readonly cum: number[];
   /**
    * The unit of every length here: 1, or for coefficients beyond 2^±300 the power of two
    * nearest them, by which the curve is scaled (exactly) before it is measured, so that the
@@ -69,7 +70,7 @@ export class SegmentLengths {
     this.unit = Math.abs(e) > 300 ? 2 ** e : 1;
     if (this.unit !== 1) {
       const k = (a: readonly (readonly number[])[]) => a.map((q) => q.map((x) => x * 2 ** -e));
-      c = new PolyCurve({ pieces: c.pieces.map((p) => ({ ...p, controls: k(p.controls), bezier: p.bezier && k(p.bezier) })), degree: c.degree, dimension: c.dimension, controlCount: c.controlCount });
+      c = makeCurve(c.pieces.map((p) => ({ ...p, controls: k(p.controls), bezier: p.bezier && k(p.bezier) })), c.degree, c.dimension, c.controlCount);
     }
     this.#c = c;
     const dim = c.dimension, deg = c.degree;
@@ -79,7 +80,7 @@ export class SegmentLengths {
       const k = (this.#cubic = new Float64Array(8 * c.segments));
       for (let s = 0; s < c.segments; s++) for (let r = 0; r <= deg; r++) for (let i = 0; i < dim; i++) k[8 * s + 2 * r + i] = c.coef[(s * (deg + 1) + r) * dim + i]!;
     }
-    this.#v = new Array<number>(c.dimension).fill(0);
+    this.#v = zeros(c.dimension);
     rules ??= [gaussRule(8), gaussRule(16)];
     const n = c.segments;
     // Plain arrays: large typed arrays cost more to allocate than these integrals.
@@ -96,7 +97,7 @@ export class SegmentLengths {
       }
       cum[s + 1] = cum[s]! + l;
     }
-    this.cumulative = cum;
+    this.cum = cum;
   }
 
   /**

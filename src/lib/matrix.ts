@@ -18,10 +18,16 @@ export function identity(n: number): number[][] {
   return eye(integer(n, "n", 0, 4096));
 }
 
+/** n zeros. @internal */
+export const zeros = (n: number): number[] => new Array<number>(n).fill(0);
+
+/** A copy of a matrix, row by row. @internal */
+export const copyRows = (a: readonly (readonly number[])[]): number[][] => a.map((r) => r.slice());
+
 /** The n × n identity, unchecked (the library's own sizes). @internal */
 export function eye(n: number): number[][] {
   return Array.from({ length: n }, (_, i) => {
-    const row = new Array<number>(n).fill(0);
+    const row = zeros(n);
     row[i] = 1;
     return row;
   });
@@ -44,7 +50,7 @@ export function product(a: Matrix, b: Matrix): number[][] {
   for (let i = 0; i < n; i++) {
     const ai = a[i]!;
     if (ai.length !== k) throw new RangeError(`multiply: a has ${ai.length} columns, b has ${k} rows`);
-    const row = new Array<number>(m).fill(0);
+    const row = zeros(m);
     for (let j = 0; j < k; j++) {
       const aij = ai[j]!;
       if (aij === 0) continue;
@@ -149,7 +155,7 @@ export function firstDependentRow(
   for (let i = 0; i < n; i++) {
     const row = a[i]!.slice();
     const norm0 = Math.hypot(...row);
-    const expr = new Array<number>(n).fill(0);
+    const expr = zeros(n);
     expr[i] = 1;
     for (const { v, expr: e } of basis) {
       let dot = 0;

@@ -5,7 +5,7 @@
  * rule over a Float64Array.
  */
 import type { Curve, Segment } from "./types.js";
-import { eye } from "./matrix.js";
+import { copyRows, eye, zeros } from "./matrix.js";
 import { bounded, finite, inDomain, integer, points } from "./validate.js";
 
 /** One segment as a family describes it. */
@@ -281,8 +281,8 @@ export class PolyCurve implements Curve {
       index: s,
       t0: this.breaks[s]!,
       t1: this.breaks[s + 1]!,
-      basis: p.basis.map((r) => r.slice()),
-      controls: p.controls.map((r) => r.slice()),
+      basis: copyRows(p.basis),
+      controls: copyRows(p.controls),
     };
   }
 
@@ -334,6 +334,10 @@ export class PolyCurve implements Curve {
   }
 }
 
+/** `new PolyCurve` with the spec's fields as arguments, for the families. @internal */
+export const makeCurve = (pieces: readonly PieceSpec[], degree: number, dimension: number, controlCount: number, linear?: CurveSpec["linear"]): PolyCurve =>
+  new PolyCurve({ pieces, degree, dimension, controlCount, linear });
+
 const adopted = new WeakMap<Curve, PolyCurve>();
 
 /**
@@ -363,8 +367,8 @@ export function toPolyCurve(curve: Curve): PolyCurve {
   }
   // Pad lower-degree segments with zero rows so that every segment has degree + 1 rows (the
   // bases are points()'s copies, so they are padded in place).
-  for (const { basis } of pieces) while (basis.length <= degree) basis.push(new Array<number>(basis[0]!.length).fill(0));
-  p = new PolyCurve({ pieces, degree, dimension, controlCount: curve.controlCount ?? 0 });
+  for (const { basis } of pieces) while (basis.length <= degree) basis.push(zeros(basis[0]!.length));
+  p = makeCurve(pieces, degree, dimension, curve.controlCount ?? 0);
   adopted.set(curve, p);
   return p;
 }

@@ -3,6 +3,7 @@
  * side column is solved at once (one column per coordinate, or per input when the spline's
  * blending functions are derived).
  */
+import { copyRows, zeros } from "./matrix.js";
 
 /**
  * Solves the system with sub-diagonal `a` (a[0] unused), diagonal `b`, super-diagonal `c`
@@ -13,7 +14,7 @@ export function solveTridiagonal(a: readonly number[], b: readonly number[], c: 
   const n = b.length;
   const cols = rhs[0]!.length;
   const cp = new Array<number>(n);
-  const x = rhs.map((r) => r.slice());
+  const x = copyRows(rhs);
   // 1. Forward sweep: eliminate the sub-diagonal (row 0 has none).
   for (let i = 0; i < n; i++) {
     const denom = i ? b[i]! - a[i]! * cp[i - 1]! : b[0]!;
@@ -49,11 +50,11 @@ export function solveCyclic(
   bb[0] = b[0]! - gamma;
   bb[n - 1] = b[n - 1]! - (top * bottom) / gamma;
   const y = solveTridiagonal(a, bb, c, rhs);
-  const uvec = new Array<number>(n).fill(0).map((_, i) => [i === 0 ? gamma : i === n - 1 ? bottom : 0]);
+  const uvec = zeros(n).map((_, i) => [i === 0 ? gamma : i === n - 1 ? bottom : 0]);
   const z = solveTridiagonal(a, bb, c, uvec);
   const vz = z[0]![0]! + (top / gamma) * z[n - 1]![0]!;
   const cols = rhs[0]!.length;
-  const out = y.map((r) => r.slice());
+  const out = copyRows(y);
   for (let k = 0; k < cols; k++) {
     const vy = y[0]![k]! + (top / gamma) * y[n - 1]![k]!;
     const f = vy / (1 + vz);

@@ -5,7 +5,8 @@
  */
 import type { Constraint, Point } from "../types.js";
 import { familyBasis, taylorConstraints } from "../constraints.js";
-import { PolyCurve, type PieceSpec } from "../polynomial.js";
+import { copyRows, zeros } from "../matrix.js";
+import { makeCurve, type PieceSpec, type PolyCurve } from "../polynomial.js";
 import { MAX_DEGREE, bounded, finite, integer, points as checkPoints } from "../validate.js";
 
 /**
@@ -43,7 +44,7 @@ export function bezierConstraints(degree: number): { constraints: Constraint[]; 
   const mix: number[][] = [];
   let fall = 1; // n!/(n−k)!
   for (let k = 0; k <= n; k++) {
-    const row = new Array<number>(n + 1).fill(0);
+    const row = zeros(n + 1);
     for (let j = 0; j <= k; j++) row[j] = fall * (-1) ** (k - j) * binomial(k, j);
     mix.push(row);
     fall *= n - k;
@@ -76,7 +77,7 @@ export function bezierBasis(degree: number): number[][] {
     );
     bezierBases.set(degree, b);
   }
-  return b.map((r) => r.slice());
+  return copyRows(b);
 }
 
 /**
@@ -110,12 +111,7 @@ function bezierPieces(pts: number[][], degree: number, segments: number): PieceS
 export function bezier(points: readonly Point[]): PolyCurve {
   const pts = checkPoints(points, "points", 2, "a Bézier curve");
   const degree = pts.length - 1;
-  return new PolyCurve({
-    pieces: bezierPieces(pts, degree, 1),
-    degree,
-    dimension: pts[0]!.length,
-    controlCount: pts.length,
-  });
+  return makeCurve(bezierPieces(pts, degree, 1), degree, pts[0]!.length, pts.length);
 }
 
 /**
@@ -137,12 +133,7 @@ export function bezierSpline(points: readonly Point[], degree = 3): PolyCurve {
       `a piecewise Bézier curve of degree ${degree} needs ${degree}·m + 1 points, got ${pts.length}`,
     );
   }
-  return new PolyCurve({
-    pieces: bezierPieces(pts, degree, (pts.length - 1) / degree),
-    degree,
-    dimension: pts[0]!.length,
-    controlCount: pts.length,
-  });
+  return makeCurve(bezierPieces(pts, degree, (pts.length - 1) / degree), degree, pts[0]!.length, pts.length);
 }
 
 /**

@@ -9,8 +9,8 @@
  */
 import type { Point } from "../types.js";
 import { familyBasis, taylorConstraints } from "../constraints.js";
-import { BERNSTEIN_ABOVE, PolyCurve, bisect, type PieceSpec } from "../polynomial.js";
-import { eye } from "../matrix.js";
+import { BERNSTEIN_ABOVE, bisect, makeCurve, type PieceSpec, type PolyCurve } from "../polynomial.js";
+import { copyRows, eye, zeros } from "../matrix.js";
 import { describe, finite, inDomain, integer, points as checkPoints } from "../validate.js";
 
 /**
@@ -52,9 +52,9 @@ function findSpan(knots: readonly number[], t: number, lo: number, hi: number): 
  * N_{j−p+r}. Empty spans inside the triangle give 0/0, taken as 0.
  */
 export function basisDerivatives(knots: readonly number[], j: number, p: number, t: number, nd: number): number[][] {
-  const ndu: number[][] = Array.from({ length: p + 1 }, () => new Array<number>(p + 1).fill(0));
-  const left = new Array<number>(p + 1).fill(0);
-  const right = new Array<number>(p + 1).fill(0);
+  const ndu: number[][] = Array.from({ length: p + 1 }, () => zeros(p + 1));
+  const left = zeros(p + 1);
+  const right = zeros(p + 1);
   ndu[0]![0] = 1;
   // 1. Cox–de Boor triangle; ndu[r][k] (r < k) holds knot differences, ndu[k][r] the values.
   for (let k = 1; k <= p; k++) {
@@ -70,10 +70,10 @@ export function basisDerivatives(knots: readonly number[], j: number, p: number,
     }
     ndu[k]![k] = saved;
   }
-  const ders: number[][] = Array.from({ length: nd + 1 }, () => new Array<number>(p + 1).fill(0));
+  const ders: number[][] = Array.from({ length: nd + 1 }, () => zeros(p + 1));
   for (let r = 0; r <= p; r++) ders[0]![r] = ndu[r]![p]!;
   // 2. Derivatives by the differentiated recurrence, two alternating rows of coefficients.
-  const a: number[][] = [new Array<number>(p + 1).fill(0), new Array<number>(p + 1).fill(0)];
+  const a: number[][] = [zeros(p + 1), zeros(p + 1)];
   for (let r = 0; r <= p; r++) {
     let s1 = 0, s2 = 1;
     a[0]![0] = 1;
@@ -222,7 +222,7 @@ function spanCurve(pts: readonly (readonly number[])[], d: number, knots: readon
       pieces.push(piece);
     }
   }
-  return new PolyCurve({ pieces, degree: d - 1, dimension: pts[0]!.length, controlCount: inputs });
+  return makeCurve(pieces, d - 1, pts[0]!.length, inputs);
 }
 
 /**
@@ -239,7 +239,7 @@ function blossom(ctrl: readonly (readonly number[])[], knots: readonly number[],
  * at the parameter `at(r)`. Level 0 is a copy of the controls.
  */
 function deBoorLevels(ctrl: readonly (readonly number[])[], knots: readonly number[], d: number, j: number, at: (r: number) => number): number[][][] {
-  let cur = ctrl.map((q) => q.slice());
+  let cur = copyRows(ctrl);
   const levels = [cur];
   for (let r = 1; r < d; r++) {
     const t = at(r);
@@ -293,8 +293,7 @@ export function bsplineBasis(knots: readonly number[], order: number, i: number,
   const k = checkKnots(knots);
   const m = k.length;
   if (m < d + 1) throw new RangeError(`an order-${d} basis function needs at least ${d + 1} knots, got ${m}`);
-  integer(i, "i", 0);
-  if (i > m - d - 1) throw new RangeError(`i must be at most ${m - d - 1}, got ${i}`);
+  integer(i, "i", 0, m - d - 1);
   finite(t, "t");
   if (t < k[0]! || t > k[m - 1]! || !(k[0]! < k[m - 1]!)) return 0;
   // The span of order-1 functions that holds t: half-open, except at the last knot, where
@@ -302,7 +301,7 @@ export function bsplineBasis(knots: readonly number[], order: number, i: number,
   const span = findSpan(k, t, 0, m - 2);
   // B_{span,1} = 1; raise the order with the recurrence, only over the functions that can
   // be non-zero: N[r] = B_{span−q+r, q+1}.
-  const N = new Array<number>(d).fill(0);
+  const N = zeros(d);
   N[0] = 1;
   for (let q = 1; q < d; q++) {
     let saved = 0;
@@ -366,7 +365,7 @@ export function insertKnot(
   integer(times, "times", 0);
   const d = options.order;
   const p = d - 1;
-  let pts = points.map((q) => q.slice());
+  let pts = copyRows(points);
   let k = options.knots.slice();
   const mult = k.filter((x) => x === t).length;
   if (mult + times > d) {

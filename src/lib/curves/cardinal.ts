@@ -37,11 +37,5 @@ export function cardinal(points: readonly Point[], options: CardinalOptions = {}
   const tension = finite(options.tension ?? 0, "tension");
   const s = (1 - tension) / 2;
   const tangent = cardinalTangent(s);
-  return tangentSpline({
-    family: "a cardinal spline",
-    points,
-    ends: options.ends,
-    alpha: 0,
-    rule: { outgoing: tangent, incoming: tangent },
-  });
+  return tangentSpline("a cardinal spline", points, options.ends, 0, tangent, tangent);
 }

@@ -43,11 +43,5 @@ function catmullRomTangent(i: number, g: Grid): Combo {
 export function catmullRom(points: readonly Point[], options: CatmullRomOptions = {}): PolyCurve {
   const alpha = finite(options.alpha ?? 0, "alpha");
   if (alpha < 0) throw new RangeError(`alpha must be at least 0, got ${alpha}`);
-  return tangentSpline({
-    family: "a Catmull-Rom spline",
-    points,
-    ends: options.ends,
-    alpha,
-    rule: { outgoing: catmullRomTangent, incoming: catmullRomTangent },
-  });
+  return tangentSpline("a Catmull-Rom spline", points, options.ends, alpha, catmullRomTangent, catmullRomTangent);
 }

@@ -5,7 +5,8 @@
  */
 import type { Point } from "../types.js";
 import { CONSTRAINTS, familyBasis } from "../constraints.js";
-import { PolyCurve, type PieceSpec } from "../polynomial.js";
+import { copyRows } from "../matrix.js";
+import { makeCurve, type PieceSpec, type PolyCurve } from "../polynomial.js";
 import { increasing, points as checkPoints } from "../validate.js";
 
 let hermiteBasisCache: number[][] | null = null;
@@ -15,7 +16,7 @@ let hermiteBasisCache: number[][] | null = null;
  * Never throws: the four constraints are fixed and independent.
  */
 export function hermiteBasis(): number[][] {
-  return sharedHermiteBasis().map((r) => r.slice());
+  return copyRows(sharedHermiteBasis());
 }
 
 /** Shared, never-mutated copy for the families that build Hermite-form segments. */
@@ -82,5 +83,5 @@ export function hermite(points: readonly Point[], tangents: readonly Point[], op
   for (let i = 0; i + 1 < N; i++) {
     pieces.push(hermitePiece(t[i]!, t[i + 1]!, pts[i]!, tan[i]!, pts[i + 1]!, tan[i + 1]!, [i, N + i, i + 1, N + i + 1]));
   }
-  return new PolyCurve({ pieces, degree: 3, dimension: dim, controlCount: 2 * N });
+  return makeCurve(pieces, 3, dim, 2 * N);
 }

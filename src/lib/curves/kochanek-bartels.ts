@@ -48,11 +48,5 @@ export function kochanekBartels(points: readonly Point[], options: KochanekBarte
     // On the uniform grid the chords v_{i−1}, v_i are Δ⁻ and Δ⁺.
     return blend(g.chord(i - 1), wm, g.chord(i), wp);
   };
-  return tangentSpline({
-    family: "a Kochanek–Bartels spline",
-    points,
-    ends: options.ends,
-    alpha: 0,
-    rule: { outgoing: tangent(false), incoming: tangent(true) },
-  });
+  return tangentSpline("a Kochanek–Bartels spline", points, options.ends, 0, tangent(false), tangent(true));
 }

@@ -8,7 +8,8 @@
  */
 import type { Point } from "../types.js";
 import { CONSTRAINTS, familyBasis } from "../constraints.js";
-import { PolyCurve, type PieceSpec } from "../polynomial.js";
+import { copyRows, zeros } from "../matrix.js";
+import { makeCurve, type PieceSpec, type PolyCurve } from "../polynomial.js";
 import { points as checkPoints, vector } from "../validate.js";
 
 let naturalBasisCache: number[][] | null = null;
@@ -18,7 +19,7 @@ let naturalBasisCache: number[][] | null = null;
  * Never throws: the four constraints are fixed and independent.
  */
 export function naturalBasis(): number[][] {
-  return sharedNaturalBasis().map((r) => r.slice());
+  return copyRows(sharedNaturalBasis());
 }
 
 /** Shared, never-mutated copy for the chain's segments. */
@@ -71,7 +72,7 @@ function build(inputs: readonly (readonly number[])[], N: number): PolyCurve {
     // Dependency step: f′ and f″ at u = 1 of this segment start the next one. The power
     // coefficients a = B · controls give f^(k)(1) = Σ_r r!/(r−k)! a_r.
     const controls = [p, d1, d2, end];
-    const next1 = new Array<number>(dim).fill(0), next2 = new Array<number>(dim).fill(0);
+    const next1 = zeros(dim), next2 = zeros(dim);
     for (let r = 0; r < 4; r++) {
       for (let c = 0; c < dim; c++) {
         let ar = 0;
@@ -84,11 +85,5 @@ function build(inputs: readonly (readonly number[])[], N: number): PolyCurve {
     d1 = next1;
     d2 = next2;
   }
-  return new PolyCurve({
-    pieces,
-    degree: 3,
-    dimension: dim,
-    controlCount: N + 2,
-    linear: (units) => build(units, N),
-  });
+  return makeCurve(pieces, 3, dim, N + 2, (units) => build(units, N));
 }

@@ -5,7 +5,8 @@
  * then a Hermite segment (§3.3), so it shares the Hermite basis matrix.
  */
 import type { Point } from "../types.js";
-import { PolyCurve, type PieceSpec } from "../polynomial.js";
+import { makeCurve, type PieceSpec, type PolyCurve } from "../polynomial.js";
+import { zeros } from "../matrix.js";
 import { solveCyclic, solveTridiagonal } from "../tridiagonal.js";
 import { describe, increasing, points as checkPoints, vector } from "../validate.js";
 import { hermitePiece } from "./hermite.js";
@@ -105,21 +106,15 @@ function build(setup: Setup, inputs: readonly (readonly number[])[], N: number, 
   const m = closed ? closedTangents(h, delta) : openTangents(setup, h, delta, inputs.slice(N), dim);
   const pieces: PieceSpec[] = [];
   for (let i = 0; i < segs; i++) pieces.push(hermitePiece(t[i]!, t[i + 1]!, at(i), m[i]!, at(i + 1), m[(i + 1) % m.length]!));
-  return new PolyCurve({
-    pieces,
-    degree: 3,
-    dimension: dim,
-    controlCount: inputs.length,
-    linear: (units) => build(setup, units, N, units[0]!.length),
-  });
+  return makeCurve(pieces, 3, dim, inputs.length, (units) => build(setup, units, N, units[0]!.length));
 }
 
 /** Tangents of the open spline: one tridiagonal solve, rows as derived in the file header. */
 function openTangents(setup: Setup, h: number[], delta: number[][], values: readonly (readonly number[])[], dim: number): number[][] {
   const n = h.length + 1; // number of points
-  const a = new Array<number>(n).fill(0);
-  const b = new Array<number>(n).fill(0);
-  const c = new Array<number>(n).fill(0);
+  const a = zeros(n);
+  const b = zeros(n);
+  const c = zeros(n);
   const r: number[][] = [];
   const comb = (x: number, u: readonly number[], y: number, v: readonly number[]) => u.map((ui, k) => x * ui + y * v[k]!);
   // Interior rows: C2 at t_i, h_i m_{i−1} + 2(h_{i−1} + h_i) m_i + h_{i−1} m_{i+1} = 3(h_i δ_{i−1} + h_{i−1} δ_i).
@@ -129,7 +124,6 @@ function openTangents(setup: Setup, h: number[], delta: number[][], values: read
     c[i] = h[i - 1]!;
     r[i] = comb(3 * h[i]!, delta[i - 1]!, 3 * h[i - 1]!, delta[i]!);
   }
-  const zero = new Array<number>(dim).fill(0);
   const L = n - 2; // last segment
   if (setup.kind === "not-a-knot" && n === 3) {
     // Both conditions fall on the one interior point: the spline is the parabola through
@@ -150,12 +144,11 @@ function openTangents(setup: Setup, h: number[], delta: number[][], values: read
     r[n - 1] = comb((h[L]! * h[L]!) / d1, delta[L - 1]!, ((2 * d1 + h[L]!) * h[L - 1]!) / d1, delta[L]!);
   } else {
     // 'natural' (and 'not-a-knot' on two points, which is the line): f″ = 0, or a given
-    // first or second derivative, at each end.
-    const start = setup.kind === "given" ? setup.start! : 2;
-    const end = setup.kind === "given" ? setup.end! : 2;
-    const sv = setup.kind === "given" ? values[0]! : zero;
-    const ev = setup.kind === "given" ? values[1]! : zero;
-    if (start === 1) {
+    // first or second derivative, at each end. Only given ends have values (and `start` and
+    // `end`): the others are f″ = 0.
+    const sv = values[0] ?? zeros(dim);
+    const ev = values[1] ?? sv;
+    if (setup.start === 1) {
       b[0] = 1;
       r[0] = sv.slice();
     } else {
@@ -164,7 +157,7 @@ function openTangents(setup: Setup, h: number[], delta: number[][], values: read
       c[0] = 1;
       r[0] = comb(3, delta[0]!, -h[0]! / 2, sv);
     }
-    if (end === 1) {
+    if (setup.end === 1) {
       b[n - 1] = 1;
       r[n - 1] = ev.slice();
     } else {

@@ -4,7 +4,7 @@
  */
 import type { Point } from "../types.js";
 import { CONSTRAINTS, familyBasis } from "../constraints.js";
-import { PolyCurve, type PieceSpec } from "../polynomial.js";
+import { makeCurve, type PieceSpec, type PolyCurve } from "../polynomial.js";
 import { points as checkPoints } from "../validate.js";
 
 let lineBasisCache: number[][] | null = null;
@@ -25,7 +25,7 @@ export function polyline(points: readonly Point[]): PolyCurve {
   for (let k = 0; k + 1 < pts.length; k++) {
     pieces.push({ t0: k, t1: k + 1, basis, controls: [pts[k]!, pts[k + 1]!], inputIds: [k, k + 1] });
   }
-  return new PolyCurve({ pieces, degree: 1, dimension: pts[0]!.length, controlCount: pts.length });
+  return makeCurve(pieces, 1, pts[0]!.length, pts.length);
 }
 
 /**
@@ -53,11 +53,5 @@ function buildMidpoint(pts: readonly (readonly number[])[]): PolyCurve {
     // f(1) = a0 + a1 with a = B · [start, mid].
     start = start.map((x, c) => basis[0]![0]! * x + basis[0]![1]! * mid[c]! + basis[1]![0]! * x + basis[1]![1]! * mid[c]!);
   }
-  return new PolyCurve({
-    pieces,
-    degree: 1,
-    dimension: pts[0]!.length,
-    controlCount: pts.length,
-    linear: (units) => buildMidpoint(units),
-  });
+  return makeCurve(pieces, 1, pts[0]!.length, pts.length, (units) => buildMidpoint(units));
 }

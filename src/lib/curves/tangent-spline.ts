@@ -8,7 +8,8 @@
  */
 import type { Point } from "../types.js";
 import { composeBasis } from "../constraints.js";
-import { PolyCurve, type PieceSpec } from "../polynomial.js";
+import { zeros } from "../matrix.js";
+import { makeCurve, type PieceSpec, type PolyCurve } from "../polynomial.js";
 import { distance, finite, oneOf, points as checkPoints } from "../validate.js";
 import { sharedHermiteBasis } from "./hermite.js";
 
@@ -29,9 +30,6 @@ export type Combo = Map<number, number>;
 
 /** The vertex grid and its spacing, with the 0/0 := 0 convention for coincident points. */
 export interface Grid {
-  /** Number of points. */
-  readonly n: number;
-  readonly closed: boolean;
   /** t_0 … t_{n−1}, and t_n (the return to vertex 0) when closed. */
   readonly t: readonly number[];
   /** Vertex index modulo n for closed curves. */
@@ -42,13 +40,8 @@ export interface Grid {
   chord(i: number): Combo;
 }
 
-/** Rules that give the tangents (d/dt) at an interior vertex i. */
-export interface TangentRule {
-  /** Tangent leaving vertex i (starts segment i → i+1). */
-  outgoing(i: number, grid: Grid): Combo;
-  /** Tangent arriving at vertex i (ends segment i−1 → i). */
-  incoming(i: number, grid: Grid): Combo;
-}
+/** A rule that gives a tangent (d/dt) at an interior vertex i. */
+export type TangentRule = (i: number, grid: Grid) => Combo;
 
 export function add(target: Combo, source: Combo, factor: number): Combo {
   for (const [k, w] of source) target.set(k, (target.get(k) ?? 0) + factor * w);
@@ -78,8 +71,6 @@ export function makeGrid(pts: readonly Point[], alpha: number, closed: boolean):
     return t[i + 1]! - t[i]!;
   };
   return {
-    n,
-    closed,
     t,
     wrap,
     span,
@@ -95,22 +86,17 @@ export function makeGrid(pts: readonly Point[], alpha: number, closed: boolean):
   };
 }
 
-export interface TangentSplineSetup {
-  readonly family: string;
-  readonly points: readonly Point[];
-  readonly ends: unknown;
-  readonly alpha: number;
-  readonly rule: TangentRule;
-}
-
-/** Builds the curve: one Hermite-form segment per non-empty span, controls = the points it depends on. */
-export function tangentSpline(setup: TangentSplineSetup): PolyCurve {
-  const ends = oneOf(setup.ends, "ends", TANGENT_ENDS, "natural");
+/**
+ * Builds the curve: one Hermite-form segment per non-empty span, controls = the points it
+ * depends on. `family` names the curve in messages; `outgoing` gives the tangent leaving a
+ * vertex (it starts segment i → i+1), `incoming` the one arriving (it ends segment i−1 → i).
+ */
+export function tangentSpline(family: string, points: readonly Point[], endsOption: unknown, alphaOption: number, outgoing: TangentRule, incoming: TangentRule): PolyCurve {
+  const ends = oneOf(endsOption, "ends", TANGENT_ENDS, "natural");
   const min = ends === "none" ? 4 : ends === "closed" ? 3 : 2;
-  const pts = checkPoints(setup.points, "points", min, `${setup.family} with ends '${ends}'`);
-  const alpha = finite(setup.alpha, "alpha");
+  const pts = checkPoints(points, "points", min, `${family} with ends '${ends}'`);
+  const alpha = finite(alphaOption, "alpha");
   const grid = makeGrid(pts, alpha, ends === "closed");
-  const { rule } = setup;
   const n = pts.length;
   const H = sharedHermiteBasis();
   const pieces: PieceSpec[] = [];
@@ -127,14 +113,14 @@ export function tangentSpline(setup: TangentSplineSetup): PolyCurve {
       t1 = grid.chord(0);
     } else if (ends === "natural" && i === 0) {
       // f″(0) = 0 with the inner tangent kept: v_0 = (3/2)(p_1 − p_0)/h − v_1/2.
-      t1 = rule.incoming(1, grid);
+      t1 = incoming(1, grid);
       t0 = blend(grid.chord(0), 1.5, t1, -0.5);
     } else if (ends === "natural" && i === n - 2) {
-      t0 = rule.outgoing(n - 2, grid);
+      t0 = outgoing(n - 2, grid);
       t1 = blend(grid.chord(n - 2), 1.5, t0, -0.5);
     } else {
-      t0 = rule.outgoing(a, grid);
-      t1 = rule.incoming(b, grid);
+      t0 = outgoing(a, grid);
+      t1 = incoming(b, grid);
     }
     // Every point the segment depends on, in order along the curve from p_{i−1}.
     const keys = new Set<number>([a, b, ...t0.keys(), ...t1.keys()]);
@@ -142,7 +128,7 @@ export function tangentSpline(setup: TangentSplineSetup): PolyCurve {
     const inputIds = [...keys].sort((x, y) => offset(x) - offset(y));
     const col = new Map(inputIds.map((k, j) => [k, j]));
     const row = (c: Combo, f: number) => {
-      const r = new Array<number>(inputIds.length).fill(0);
+      const r = zeros(inputIds.length);
       for (const [k, w] of c) r[col.get(k)!]! += f * w;
       return r;
     };
@@ -158,7 +144,7 @@ export function tangentSpline(setup: TangentSplineSetup): PolyCurve {
     });
   }
   if (pieces.length === 0) {
-    throw new RangeError(`${setup.family}: all points coincide`);
+    throw new RangeError(`${family}: all points coincide`);
   }
-  return new PolyCurve({ pieces, degree: 3, dimension: pts[0]!.length, controlCount: n });
+  return makeCurve(pieces, 3, pts[0]!.length, n);
 }
