@@ -5,7 +5,7 @@
  * of lengths.ts (adaptive Gauss–Legendre, cut at cusps), which are memoized per curve value.
  */
 import type { Curve } from "./types.js";
-import { PolyCurve, bisect, toPolyCurve } from "./polynomial.js";
+import { PolyCurve, findSpan, toPolyCurve } from "./polynomial.js";
 import { SegmentLengths } from "./lengths.js";
 import { buffer, finite, integer } from "./validate.js";
 
@@ -61,21 +61,11 @@ export function parameterAtLength(curve: Curve, s: number): number {
   const v = finite(s, "s") / tab.unit;
   if (v < -eps || v > total + eps) throw new RangeError(`s = ${s} is outside [0, ${total * tab.unit}], the curve's length`);
   const target = Math.min(Math.max(v, 0), total);
-  const k = segmentOfLength(tab.cum, target);
+  // The segment whose length range holds the target; the last non-empty one for the total.
+  const k = findSpan(tab.cum, target, 0, c.segments - 1);
   const segLen = tab.cum[k + 1]! - tab.cum[k]!;
   const u = segLen > 0 ? tab.invert(k, target - tab.cum[k]!, 0, 0, segLen, 1e-14) : 0;
   return c.breaks[k]! + u * (c.breaks[k + 1]! - c.breaks[k]!);
-}
-
-/** The segment whose cum-length range holds s (the last one for s = total). */
-function segmentOfLength(cum: ArrayLike<number>, s: number): number {
-  const n = cum.length - 1;
-  if (s >= cum[n]!) {
-    let k = n - 1;
-    while (k > 0 && cum[k]! >= cum[n]!) k--; // skip trailing zero-length segments
-    return k;
-  }
-  return bisect(cum, s, 0, n);
 }
 
 /**

@@ -4,7 +4,7 @@
  * its segments with these three functions.
  */
 import type { Constraint, Matrix } from "./types.js";
-import { eye, firstDependentRow, product, solve, zeros } from "./matrix.js";
+import { eye, firstDependentRow, product, solve } from "./matrix.js";
 import { powerRow } from "./polynomial.js";
 import { MAX_DEGREE, bounded, describe, finite, integer, points } from "./validate.js";
 
@@ -174,15 +174,8 @@ export function blending(basis: Matrix, u: number, derivative = 0): number[] {
   points(basis, "basis", 0, "basis");
   finite(u, "u");
   integer(derivative, "derivative", 0);
-  const rows = basis.length;
-  const cols = rows === 0 ? 0 : basis[0]!.length;
-  const out = zeros(cols);
-  const w = powerRow(rows, u, derivative);
-  for (let r = derivative; r < rows; r++) {
-    const br = basis[r]!;
-    for (let i = 0; i < cols; i++) out[i]! += w[r]! * br[i]!;
-  }
-  return bounded(out, "blending(basis, u)");
+  // The power row is 0 below the derivative's order, and product() skips zeros.
+  return bounded(product([powerRow(basis.length, u, derivative)], basis)[0]!, "blending(basis, u)");
 }
 
 /**

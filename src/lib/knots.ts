@@ -3,7 +3,7 @@
  * Each returns `count + order` knots for `count` control points.
  */
 import { checkKnots } from "./curves/bspline.js";
-import { MAX_COUNT, bounded, finite, integer } from "./validate.js";
+import { MAX_COUNT, bounded, finite, integer, positive } from "./validate.js";
 
 function check(count: number, order: number): void {
   integer(order, "order", 1);
@@ -22,8 +22,7 @@ function check(count: number, order: number): void {
 export function uniformKnots(count: number, order: number, start = 0, step = 1): number[] {
   check(count, order);
   finite(start, "start");
-  finite(step, "step");
-  if (!(step > 0)) throw new RangeError(`step must be positive, got ${step}`);
+  positive(step, "step");
   return bounded(Array.from({ length: count + order }, (_, i) => start + i * step), "uniformKnots(start, step)");
 }
 

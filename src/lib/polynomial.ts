@@ -74,6 +74,19 @@ export function bisect(a: ArrayLike<number>, x: number, lo: number, hi: number):
   return lo;
 }
 
+/**
+ * The span of a non-decreasing `knots` (B-spline knots, cumulative lengths) used at t: the
+ * largest j with u_j ≤ t < u_{j+1} among j ∈ [lo, hi], and at or beyond the last non-empty
+ * span's end, that span (the left limit at the right end).
+ */
+export function findSpan(knots: ArrayLike<number>, t: number, lo: number, hi: number): number {
+  let last = hi;
+  while (last > lo && !(knots[last]! < knots[last + 1]!)) last--;
+  if (t >= knots[last + 1]!) return last;
+  if (t < knots[lo]!) return lo;
+  return bisect(knots, t, lo, last + 1); // knots[lo] <= t < knots[last + 1]
+}
+
 /** n!/(n−m)!: the factor that the m-th derivative of uⁿ carries. */
 export function falling(n: number, m: number): number {
   let f = 1;

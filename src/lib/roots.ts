@@ -62,17 +62,17 @@ export function rootsIn(coefficients: readonly number[], a: number, b: number): 
   const dc = c.slice(1).map((x, k) => (k + 1) * x);
   const cuts = [a, ...rootsIn(dc, a, b).filter((x) => x > a && x < b), b];
   const out: number[] = [];
+  // A root is kept unless it repeats the one before.
+  const add = (r: number) => {
+    if (out.length === 0 || r - out[out.length - 1]! > 1e-14) out.push(r);
+  };
   for (let k = 0; k + 1 < cuts.length; k++) {
     const lo = cuts[k]!, hi = cuts[k + 1]!;
     const flo = horner(c, lo), fhi = horner(c, hi);
-    let r: number | null = null;
-    if (flo * fhi <= 0) r = bracketed(c, lo, hi, flo, fhi);
-    else if (k > 0 && Math.abs(flo) <= 1e-14 * scale) r = lo; // a double root at a critical point
-    if (r !== null && (out.length === 0 || r - out[out.length - 1]! > 1e-14)) out.push(r);
+    if (flo * fhi <= 0) add(bracketed(c, lo, hi, flo, fhi));
+    else if (k > 0 && Math.abs(flo) <= 1e-14 * scale) add(lo); // a double root at a critical point
   }
   const last = cuts[cuts.length - 1]!;
-  if (cuts.length > 2 && Math.abs(horner(c, last)) <= 1e-14 * scale && (out.length === 0 || last - out[out.length - 1]! > 1e-14)) {
-    out.push(last);
-  }
+  if (cuts.length > 2 && Math.abs(horner(c, last)) <= 1e-14 * scale) add(last);
   return out;
 }

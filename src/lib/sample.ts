@@ -5,7 +5,7 @@
  */
 import type { Curve, PathSink } from "./types.js";
 import { toPolyCurve, type PolyCurve } from "./polynomial.js";
-import { MAX_COUNT, buffer, finite, integer } from "./validate.js";
+import { MAX_COUNT, buffer, integer, positive } from "./validate.js";
 
 /**
  * Samples every segment at u = j/perSegment (computed as j · (1/perSegment), equal to within
@@ -162,8 +162,7 @@ export interface DrawOptions {
 export function drawPath(curve: Curve, sink: PathSink, options: DrawOptions = {}): void {
   const c = toPolyCurve(curve);
   for (const k of ["moveTo", "lineTo", "bezierCurveTo"] as const) if (typeof sink?.[k] !== "function") throw new TypeError(`sink.${k} must be a function`);
-  const tol = finite(options.tolerance ?? 0.25, "tolerance");
-  if (!(tol > 0)) throw new RangeError(`tolerance must be positive, got ${tol}`);
+  const tol = positive(options.tolerance ?? 0.25, "tolerance");
   if (c.dimension < 2) throw new RangeError("drawing needs points with at least two coordinates");
   const deg = c.degree;
   const b = new Array<number>(8);

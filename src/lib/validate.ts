@@ -23,6 +23,27 @@ export function inDomain(t: unknown, lo: number, hi: number, eps: number): numbe
   return Math.min(Math.max(v, lo), hi);
 }
 
+/** Checks that `x` is a finite number greater than 0. */
+export function positive(x: unknown, what: string): number {
+  const v = finite(x, what);
+  if (!(v > 0)) throw new RangeError(`${what} must be positive, got ${v}`);
+  return v;
+}
+
+/** Checks that `options` is an object; `message` says what the call needs otherwise. */
+export function options<T>(value: T, message: string): T {
+  if (typeof value !== "object" || value === null) throw new TypeError(message);
+  return value;
+}
+
+/**
+ * The parameters of `count` points: `value` checked by `increasing`, or 0, 1, 2, … when it is
+ * undefined.
+ */
+export function params(value: unknown, count: number): number[] {
+  return value === undefined ? Array.from({ length: count }, (_, i) => i) : increasing(value, "params", count);
+}
+
 /**
  * The most numbers a call allocates for its result, 2²⁴ (128 MB of doubles), and so the
  * largest count any argument may ask for: a larger one is refused rather than allocated.

@@ -90,7 +90,8 @@ export function bernstein(n: number, i: number, u: number): number {
   return bounded(binomial(n, i) * finite(u, "u") ** i * (1 - u) ** (n - i), "bernstein(n, i, u)");
 }
 
-function bezierPieces(pts: number[][], degree: number, segments: number): PieceSpec[] {
+/** The piecewise Bézier curve of `segments` segments of the given degree on checked points. */
+function bezierCurve(pts: number[][], degree: number, segments: number): PolyCurve {
   const basis = bezierBasis(degree);
   const pieces: PieceSpec[] = [];
   for (let k = 0; k < segments; k++) {
@@ -98,7 +99,7 @@ function bezierPieces(pts: number[][], degree: number, segments: number): PieceS
     const controls = inputIds.map((i) => pts[i]!);
     pieces.push({ t0: k, t1: k + 1, basis, controls, inputIds, bezier: controls });
   }
-  return pieces;
+  return makeCurve(pieces, degree, pts[0]!.length, pts.length);
 }
 
 /**
@@ -111,7 +112,7 @@ function bezierPieces(pts: number[][], degree: number, segments: number): PieceS
 export function bezier(points: readonly Point[]): PolyCurve {
   const pts = checkPoints(points, "points", 2, "a Bézier curve");
   const degree = pts.length - 1;
-  return makeCurve(bezierPieces(pts, degree, 1), degree, pts[0]!.length, pts.length);
+  return bezierCurve(pts, degree, 1);
 }
 
 /**
@@ -133,7 +134,7 @@ export function bezierSpline(points: readonly Point[], degree = 3): PolyCurve {
       `a piecewise Bézier curve of degree ${degree} needs ${degree}·m + 1 points, got ${pts.length}`,
     );
   }
-  return makeCurve(bezierPieces(pts, degree, (pts.length - 1) / degree), degree, pts[0]!.length, pts.length);
+  return bezierCurve(pts, degree, (pts.length - 1) / degree);
 }
 
 /**

@@ -9,9 +9,9 @@
  */
 import type { Point } from "../types.js";
 import { familyBasis, taylorConstraints } from "../constraints.js";
-import { BERNSTEIN_ABOVE, bisect, makeCurve, type PieceSpec, type PolyCurve } from "../polynomial.js";
+import { BERNSTEIN_ABOVE, findSpan, makeCurve, type PieceSpec, type PolyCurve } from "../polynomial.js";
 import { copyRows, eye, zeros } from "../matrix.js";
-import { describe, finite, inDomain, integer, points as checkPoints } from "../validate.js";
+import { describe, finite, inDomain, integer, options as checkOptions, points as checkPoints } from "../validate.js";
 
 /**
  * The highest B-spline order: a span of order d above 5 costs ~d⁴ operations (its Bézier
@@ -32,18 +32,6 @@ export function checkKnots(knots: unknown, length?: number, what = "knots"): num
     }
   }
   return k;
-}
-
-/**
- * The knot span used at t: the largest j with u_j ≤ t < u_{j+1} among j ∈ [lo, hi], and at
- * or beyond the last non-empty span's end, that span (the left limit at the right end).
- */
-function findSpan(knots: readonly number[], t: number, lo: number, hi: number): number {
-  let last = hi;
-  while (last > lo && !(knots[last]! < knots[last + 1]!)) last--;
-  if (t >= knots[last + 1]!) return last;
-  if (t < knots[lo]!) return lo;
-  return bisect(knots, t, lo, last + 1); // knots[lo] <= t < knots[last + 1]
 }
 
 /**
@@ -156,8 +144,7 @@ export interface BSplineOptions {
  *   are not points.length + order non-decreasing values, or the domain is empty
  */
 export function bspline(points: readonly Point[], options: BSplineOptions): PolyCurve {
-  if (typeof options !== "object" || options === null) throw new TypeError("bspline needs options { order, knots }");
-  const d = integer(options.order, "order", 1, MAX_ORDER);
+  const d = integer(checkOptions(options, "bspline needs options { order, knots }").order, "order", 1, MAX_ORDER);
   const pts = checkPoints(points, "points", d, `a B-spline of order ${d}`);
   const n = pts.length;
   const knots = checkKnots(options.knots, n + d);
@@ -266,8 +253,7 @@ function deBoorLevels(ctrl: readonly (readonly number[])[], knots: readonly numb
  *   than 2)
  */
 export function closedBspline(points: readonly Point[], options: { readonly order: number }): PolyCurve {
-  if (typeof options !== "object" || options === null) throw new TypeError("closedBspline needs options { order }");
-  const d = integer(options.order, "order", 1, MAX_ORDER);
+  const d = integer(checkOptions(options, "closedBspline needs options { order }").order, "order", 1, MAX_ORDER);
   const pts = checkPoints(points, "points", Math.max(d, 2), `a closed B-spline of order ${d}`);
   const n = pts.length;
   const wrapped = [...pts, ...pts.slice(0, d - 1)];

@@ -7,7 +7,7 @@ import type { Point } from "../types.js";
 import { CONSTRAINTS, familyBasis } from "../constraints.js";
 import { copyRows } from "../matrix.js";
 import { makeCurve, type PieceSpec, type PolyCurve } from "../polynomial.js";
-import { increasing, points as checkPoints } from "../validate.js";
+import { params, points as checkPoints } from "../validate.js";
 
 let hermiteBasisCache: number[][] | null = null;
 
@@ -78,7 +78,7 @@ export function hermite(points: readonly Point[], tangents: readonly Point[], op
   }
   if (tan[0]!.length !== dim) throw new TypeError(`tangents have ${tan[0]!.length} coordinates but points have ${dim}`);
   const N = pts.length;
-  const t = options.params === undefined ? pts.map((_, i) => i) : increasing(options.params, "params", N);
+  const t = params(options.params, N);
   const pieces: PieceSpec[] = [];
   for (let i = 0; i + 1 < N; i++) {
     pieces.push(hermitePiece(t[i]!, t[i + 1]!, pts[i]!, tan[i]!, pts[i + 1]!, tan[i + 1]!, [i, N + i, i + 1, N + i + 1]));

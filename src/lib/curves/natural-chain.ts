@@ -10,7 +10,7 @@ import type { Point } from "../types.js";
 import { CONSTRAINTS, familyBasis } from "../constraints.js";
 import { copyRows, zeros } from "../matrix.js";
 import { makeCurve, type PieceSpec, type PolyCurve } from "../polynomial.js";
-import { points as checkPoints, vector } from "../validate.js";
+import { options as checkOptions, points as checkPoints, vector } from "../validate.js";
 
 let naturalBasisCache: number[][] | null = null;
 
@@ -51,9 +51,7 @@ export interface NaturalChainOptions {
 export function naturalChain(points: readonly Point[], options: NaturalChainOptions): PolyCurve {
   const pts = checkPoints(points, "points", 2, "a natural cubic chain");
   const dim = pts[0]!.length;
-  if (typeof options !== "object" || options === null) {
-    throw new TypeError("naturalChain needs options { velocity, acceleration }");
-  }
+  checkOptions(options, "naturalChain needs options { velocity, acceleration }");
   const v = vector(options.velocity, "velocity", dim);
   const a = vector(options.acceleration, "acceleration", dim);
   return build([...pts, v, a], pts.length);

@@ -8,7 +8,7 @@ import type { Point } from "../types.js";
 import { makeCurve, type PieceSpec, type PolyCurve } from "../polynomial.js";
 import { zeros } from "../matrix.js";
 import { solveCyclic, solveTridiagonal } from "../tridiagonal.js";
-import { describe, increasing, points as checkPoints, vector } from "../validate.js";
+import { describe, params, points as checkPoints, vector } from "../validate.js";
 import { hermitePiece } from "./hermite.js";
 
 /** An end condition given by value: the first or second derivative (d/dt) at that end. */
@@ -74,7 +74,7 @@ export function naturalSpline(points: readonly Point[], options: NaturalSplineOp
   const N = pts.length;
   const dim = pts[0]!.length;
   const count = closed ? N + 1 : N;
-  const t = options.params === undefined ? Array.from({ length: count }, (_, i) => i) : increasing(options.params, "params", count);
+  const t = params(options.params, count);
   let setup: Setup;
   const extra: number[][] = [];
   if (ends === "natural" || ends === "not-a-knot" || ends === "closed") {
