@@ -23,17 +23,13 @@ export class SingularConstraintsError extends Error {
       on.length === 0
         ? "it is zero for every polynomial of this degree"
         : `it follows from constraint${on.length > 1 ? "s" : ""} ${on.map(name).join(", ")}` +
-          `: row ${dependent} = ${on.map((j, k) => `${formatCoefficient(coefficients[k]!)}·row ${j}`).join(" + ")}`;
+          `: row ${dependent} = ${on.map((j, k) => `${+coefficients[k]!.toPrecision(6)}·row ${j}`).join(" + ")}`;
     super(`Singular constraints: constraint ${name(dependent)} does not add information; ${rhs}.`);
     this.dependent = dependent;
     this.on = on;
     this.coefficients = coefficients;
     this.name = "SingularConstraintsError";
   }
-}
-
-function formatCoefficient(c: number): string {
-  return Number(c.toPrecision(6)).toString();
 }
 
 /**
@@ -43,12 +39,12 @@ function formatCoefficient(c: number): string {
 export function constraintLabel(c: Constraint): string {
   const d = constraint(c, "constraint");
   const primes = d === 0 ? "" : d === 1 ? "′" : d === 2 ? "″" : d === 3 ? "‴" : `⁽${superscript(d)}⁾`;
-  return `f${primes}(${Number(c.u.toPrecision(6))})`;
+  return `f${primes}(${+c.u.toPrecision(6)})`;
 }
 
 /** The digits of n as superscripts, for derivative orders above 3: 12 → "¹²". */
 function superscript(n: number): string {
-  return String(n).replace(/\d/g, (c) => "⁰¹²³⁴⁵⁶⁷⁸⁹"[Number(c)]!);
+  return String(n).replace(/\d/g, (c) => "⁰¹²³⁴⁵⁶⁷⁸⁹"[+c]!);
 }
 
 /** Checks one constraint, `what` naming it; returns its derivative order. */

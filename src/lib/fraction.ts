@@ -56,13 +56,7 @@ export function fraction(x: number, maxDenominator = 10000, tolerance = 1e-12): 
 export function formatEntry(x: number, digits = 4): string {
   integer(digits, "digits", 1, 100);
   const f = fraction(x);
-  let text: string;
-  if (f) {
-    text = f.denominator === 1 ? String(f.numerator) : `${f.numerator}/${f.denominator}`;
-  } else if (Number.isFinite(x)) {
-    text = String(Number(x.toPrecision(digits)));
-  } else {
-    text = String(x);
-  }
+  // A short fraction (or integer) exactly, any other finite number to `digits` digits.
+  const text = f ? `${f.numerator}${f.denominator === 1 ? "" : `/${f.denominator}`}` : String(Number.isFinite(x) ? +x.toPrecision(digits) : x);
   return text.replace("-", "−");
 }

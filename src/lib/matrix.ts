@@ -67,16 +67,9 @@ export function product(a: Matrix, b: Matrix): number[][] {
  * @throws {TypeError} when `a` is not a matrix of finite numbers (rows of one length)
  */
 export function transpose(a: Matrix): number[][] {
-  rowsOf(a, "a");
-  const rows = a.length;
-  const cols = rows === 0 ? 0 : a[0]!.length;
-  const out: number[][] = [];
-  for (let c = 0; c < cols; c++) {
-    const row = new Array<number>(rows);
-    for (let r = 0; r < rows; r++) row[r] = a[r]![c]!;
-    out.push(row);
-  }
-  return out;
+  // (Rows are never empty: a row without entries is refused.)
+  const m = rowsOf(a, "a");
+  return m.length === 0 ? [] : m[0]!.map((_, c) => m.map((r) => r[c]!));
 }
 
 /**
