@@ -5,8 +5,8 @@
  * rule over a Float64Array.
  */
 import type { Curve, Segment } from "./types.js";
-import { eye } from "./matrix.js";
-import { bounded, finite, integer, points } from "./validate.js";
+import { copyRows, eye, zeros } from "./matrix.js";
+import { bounded, finite, inDomain, integer, points } from "./validate.js";
 
 /** One segment as a family describes it. */
 export interface PieceSpec {
@@ -72,6 +72,19 @@ export function bisect(a: ArrayLike<number>, x: number, lo: number, hi: number):
     else hi = m;
   }
   return lo;
+}
+
+/**
+ * The span of a non-decreasing `knots` (B-spline knots, cumulative lengths) used at t: the
+ * largest j with u_j ≤ t < u_{j+1} among j ∈ [lo, hi], and at or beyond the last non-empty
+ * span's end, that span (the left limit at the right end).
+ */
+export function findSpan(knots: ArrayLike<number>, t: number, lo: number, hi: number): number {
+  let last = hi;
+  while (last > lo && !(knots[last]! < knots[last + 1]!)) last--;
+  if (t >= knots[last + 1]!) return last;
+  if (t < knots[lo]!) return lo;
+  return bisect(knots, t, lo, last + 1); // knots[lo] <= t < knots[last + 1]
 }
 
 /** n!/(n−m)!: the factor that the m-th derivative of uⁿ carries. */
@@ -182,13 +195,8 @@ export class PolyCurve implements Curve {
     const n = b.length - 1;
     finite(t, "t");
     const lo = b[0]!, hi = b[n]!;
-    if (t < lo || t > hi) {
-      // Outside by rounding only: accepted (and clamped by local).
-      const eps = 1e-12 * Math.max(1, Math.abs(lo), Math.abs(hi));
-      if (t < lo - eps || t > hi + eps) {
-        throw new RangeError(`t = ${t} is outside the curve's domain [${lo}, ${hi}]`);
-      }
-    }
+    // Outside by rounding only: accepted (and clamped by local).
+    if (t < lo || t > hi) inDomain(t, lo, hi, 1e-12 * Math.max(1, Math.abs(lo), Math.abs(hi)));
     if (t >= b[n - 1]!) return n - 1;
     if (t < b[1]!) return 0;
     return bisect(b, t, 1, n - 1);
@@ -286,8 +294,8 @@ export class PolyCurve implements Curve {
       index: s,
       t0: this.breaks[s]!,
       t1: this.breaks[s + 1]!,
-      basis: p.basis.map((r) => r.slice()),
-      controls: p.controls.map((r) => r.slice()),
+      basis: copyRows(p.basis),
+      controls: copyRows(p.controls),
     };
   }
 
@@ -339,6 +347,10 @@ export class PolyCurve implements Curve {
   }
 }
 
+/** `new PolyCurve` with the spec's fields as arguments, for the families. @internal */
+export const makeCurve = (pieces: readonly PieceSpec[], degree: number, dimension: number, controlCount: number, linear?: CurveSpec["linear"]): PolyCurve =>
+  new PolyCurve({ pieces, degree, dimension, controlCount, linear });
+
 const adopted = new WeakMap<Curve, PolyCurve>();
 
 /**
@@ -368,8 +380,8 @@ export function toPolyCurve(curve: Curve): PolyCurve {
   }
   // Pad lower-degree segments with zero rows so that every segment has degree + 1 rows (the
   // bases are points()'s copies, so they are padded in place).
-  for (const { basis } of pieces) while (basis.length <= degree) basis.push(new Array<number>(basis[0]!.length).fill(0));
-  p = new PolyCurve({ pieces, degree, dimension, controlCount: curve.controlCount ?? 0 });
+  for (const { basis } of pieces) while (basis.length <= degree) basis.push(zeros(basis[0]!.length));
+  p = makeCurve(pieces, degree, dimension, curve.controlCount ?? 0);
   adopted.set(curve, p);
   return p;
 }

@@ -9,9 +9,9 @@
  */
 import type { Point } from "../types.js";
 import { familyBasis, taylorConstraints } from "../constraints.js";
-import { BERNSTEIN_ABOVE, PolyCurve, bisect, type PieceSpec } from "../polynomial.js";
-import { eye } from "../matrix.js";
-import { describe, finite, integer, points as checkPoints } from "../validate.js";
+import { BERNSTEIN_ABOVE, findSpan, makeCurve, type PieceSpec, type PolyCurve } from "../polynomial.js";
+import { copyRows, eye, zeros } from "../matrix.js";
+import { describe, finite, inDomain, integer, options as checkOptions, points as checkPoints } from "../validate.js";
 
 /**
  * The highest B-spline order: a span of order d above 5 costs ~d⁴ operations (its Bézier
@@ -35,26 +35,14 @@ export function checkKnots(knots: unknown, length?: number, what = "knots"): num
 }
 
 /**
- * The knot span used at t: the largest j with u_j ≤ t < u_{j+1} among j ∈ [lo, hi], and at
- * or beyond the last non-empty span's end, that span (the left limit at the right end).
- */
-function findSpan(knots: readonly number[], t: number, lo: number, hi: number): number {
-  let last = hi;
-  while (last > lo && !(knots[last]! < knots[last + 1]!)) last--;
-  if (t >= knots[last + 1]!) return last;
-  if (t < knots[lo]!) return lo;
-  return bisect(knots, t, lo, last + 1); // knots[lo] <= t < knots[last + 1]
-}
-
-/**
  * All non-zero basis functions N_{j−p..j} of degree p on span j and their derivatives up
  * to `nd` at t (The NURBS Book, algorithm A2.3). `ders[k][r]` = k-th derivative of
  * N_{j−p+r}. Empty spans inside the triangle give 0/0, taken as 0.
  */
 export function basisDerivatives(knots: readonly number[], j: number, p: number, t: number, nd: number): number[][] {
-  const ndu: number[][] = Array.from({ length: p + 1 }, () => new Array<number>(p + 1).fill(0));
-  const left = new Array<number>(p + 1).fill(0);
-  const right = new Array<number>(p + 1).fill(0);
+  const ndu: number[][] = Array.from({ length: p + 1 }, () => zeros(p + 1));
+  const left = zeros(p + 1);
+  const right = zeros(p + 1);
   ndu[0]![0] = 1;
   // 1. Cox–de Boor triangle; ndu[r][k] (r < k) holds knot differences, ndu[k][r] the values.
   for (let k = 1; k <= p; k++) {
@@ -70,10 +58,10 @@ export function basisDerivatives(knots: readonly number[], j: number, p: number,
     }
     ndu[k]![k] = saved;
   }
-  const ders: number[][] = Array.from({ length: nd + 1 }, () => new Array<number>(p + 1).fill(0));
+  const ders: number[][] = Array.from({ length: nd + 1 }, () => zeros(p + 1));
   for (let r = 0; r <= p; r++) ders[0]![r] = ndu[r]![p]!;
   // 2. Derivatives by the differentiated recurrence, two alternating rows of coefficients.
-  const a: number[][] = [new Array<number>(p + 1).fill(0), new Array<number>(p + 1).fill(0)];
+  const a: number[][] = [zeros(p + 1), zeros(p + 1)];
   for (let r = 0; r <= p; r++) {
     let s1 = 0, s2 = 1;
     a[0]![0] = 1;
@@ -156,8 +144,7 @@ export interface BSplineOptions {
  *   are not points.length + order non-decreasing values, or the domain is empty
  */
 export function bspline(points: readonly Point[], options: BSplineOptions): PolyCurve {
-  if (typeof options !== "object" || options === null) throw new TypeError("bspline needs options { order, knots }");
-  const d = integer(options.order, "order", 1, MAX_ORDER);
+  const d = integer(checkOptions(options, "bspline needs options { order, knots }").order, "order", 1, MAX_ORDER);
   const pts = checkPoints(points, "points", d, `a B-spline of order ${d}`);
   const n = pts.length;
   const knots = checkKnots(options.knots, n + d);
@@ -222,7 +209,7 @@ function spanCurve(pts: readonly (readonly number[])[], d: number, knots: readon
       pieces.push(piece);
     }
   }
-  return new PolyCurve({ pieces, degree: d - 1, dimension: pts[0]!.length, controlCount: inputs });
+  return makeCurve(pieces, d - 1, pts[0]!.length, inputs);
 }
 
 /**
@@ -239,7 +226,7 @@ function blossom(ctrl: readonly (readonly number[])[], knots: readonly number[],
  * at the parameter `at(r)`. Level 0 is a copy of the controls.
  */
 function deBoorLevels(ctrl: readonly (readonly number[])[], knots: readonly number[], d: number, j: number, at: (r: number) => number): number[][][] {
-  let cur = ctrl.map((q) => q.slice());
+  let cur = copyRows(ctrl);
   const levels = [cur];
   for (let r = 1; r < d; r++) {
     const t = at(r);
@@ -266,8 +253,7 @@ function deBoorLevels(ctrl: readonly (readonly number[])[], knots: readonly numb
  *   than 2)
  */
 export function closedBspline(points: readonly Point[], options: { readonly order: number }): PolyCurve {
-  if (typeof options !== "object" || options === null) throw new TypeError("closedBspline needs options { order }");
-  const d = integer(options.order, "order", 1, MAX_ORDER);
+  const d = integer(checkOptions(options, "closedBspline needs options { order }").order, "order", 1, MAX_ORDER);
   const pts = checkPoints(points, "points", Math.max(d, 2), `a closed B-spline of order ${d}`);
   const n = pts.length;
   const wrapped = [...pts, ...pts.slice(0, d - 1)];
@@ -293,8 +279,7 @@ export function bsplineBasis(knots: readonly number[], order: number, i: number,
   const k = checkKnots(knots);
   const m = k.length;
   if (m < d + 1) throw new RangeError(`an order-${d} basis function needs at least ${d + 1} knots, got ${m}`);
-  integer(i, "i", 0);
-  if (i > m - d - 1) throw new RangeError(`i must be at most ${m - d - 1}, got ${i}`);
+  integer(i, "i", 0, m - d - 1);
   finite(t, "t");
   if (t < k[0]! || t > k[m - 1]! || !(k[0]! < k[m - 1]!)) return 0;
   // The span of order-1 functions that holds t: half-open, except at the last knot, where
@@ -302,7 +287,7 @@ export function bsplineBasis(knots: readonly number[], order: number, i: number,
   const span = findSpan(k, t, 0, m - 2);
   // B_{span,1} = 1; raise the order with the recurrence, only over the functions that can
   // be non-zero: N[r] = B_{span−q+r, q+1}.
-  const N = new Array<number>(d).fill(0);
+  const N = zeros(d);
   N[0] = 1;
   for (let q = 1; q < d; q++) {
     let saved = 0;
@@ -343,13 +328,16 @@ export function deBoor(points: readonly Point[], options: BSplineOptions, t: num
 
 /**
  * Boehm's knot insertion: the same curve with the knot t added `times` times, one more
- * control point each time. t must lie in the domain, and no knot may end up with
+ * control point each time. t must lie in the domain [u_{d−1}, u_n]; a t outside it by no more
+ * than a rounding error (4ε · max(|u_{d−1}|, |u_n|), a few ulps of the larger end) is taken as
+ * that end, so the knot vector never decreases. No knot may end up with
  * multiplicity above the order.
  * @param t - the new knot, in the domain
  * @param times - how many times to insert it, an integer ≥ 0 (default 1)
  * @throws {TypeError} or {RangeError} for the inputs `bspline` rejects
- * @throws {RangeError} when `t` is outside the domain or the knot's multiplicity would exceed the
- *   order
+ * @throws {TypeError} when `t` is not a finite number, or `times` is not an integer
+ * @throws {RangeError} when `t` is outside the domain by more than rounding (the message names
+ *   `t` and the domain), `times` is negative, or the knot's multiplicity would exceed the order
  */
 export function insertKnot(
   points: readonly Point[],
@@ -357,12 +345,13 @@ export function insertKnot(
   t: number,
   times = 1,
 ): { points: number[][]; knots: number[] } {
-  const curve = bspline(points, options);
-  curve.locate(t);
+  const [lo, hi] = bspline(points, options).domain;
+  // The scale is the larger end: hi − lo is at most twice that, and may overflow.
+  t = inDomain(t, lo, hi, 4 * Number.EPSILON * Math.max(Math.abs(lo), Math.abs(hi)));
   integer(times, "times", 0);
   const d = options.order;
   const p = d - 1;
-  let pts = points.map((q) => q.slice());
+  let pts = copyRows(points);
   let k = options.knots.slice();
   const mult = k.filter((x) => x === t).length;
   if (mult + times > d) {
