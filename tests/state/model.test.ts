@@ -573,7 +573,7 @@ function setup(s: Scene): { model: Model; real: Real } {
   return { model: { states: [s], whole: [], cursor: 0, dropped: 0 }, real: { h: createHistory(s), store: new Store(s) } };
 }
 
-/** Undoes everything, checking each restored scene against the model; returns the scene reached. */
+/** Undoes everything, checking each restored scene against the model, and that one more undo changes nothing. */
 function undoAll(m: Model, r: Real): void {
   while (m.cursor > 0) {
     r.h = undo(r.h);
