@@ -63,6 +63,38 @@ test.describe("the knot line", () => {
     expect((await knotValues(page))[4]).toBeCloseTo(k[4]! - 0.1, 6);
   });
 
+  test("a knot dragged away and back to where it was grabbed is no undo step, off the 0.05 grid too", async ({ page }) => {
+    await open(page);
+    await loadPreset(page, "fig10-bspline-d3");
+    const start = await knotValues(page);
+    const centre = async () => {
+      const b = (await page.getByRole("group", { name: "Knots" }).getByRole("button").nth(4).boundingBox())!;
+      return { x: b.x + b.width / 2, y: b.y + b.height / 2 };
+    };
+    // With Alt held the knot takes any value: put it off the grid.
+    let c = await centre();
+    await page.mouse.move(c.x, c.y);
+    await page.mouse.down();
+    await page.keyboard.down("Alt");
+    await page.mouse.move(c.x + 23, c.y, { steps: 3 });
+    await page.keyboard.up("Alt");
+    await page.mouse.up();
+    const moved = await knotValues(page);
+    expect(Math.abs(moved[4]! * 20 - Math.round(moved[4]! * 20))).toBeGreaterThan(1e-6);
+    // Grabbed again, dragged away (snapping to the grid on the way) and back to the same pixel.
+    c = await centre();
+    await page.mouse.move(c.x, c.y);
+    await page.mouse.down();
+    await page.mouse.move(c.x + 40, c.y, { steps: 4 });
+    expect((await knotValues(page))[4]).not.toBe(moved[4]);
+    await page.mouse.move(c.x, c.y, { steps: 4 });
+    await page.mouse.up();
+    expect(await knotValues(page)).toEqual(moved);
+    // One undo goes back past the Alt drag: the second drag left no step.
+    await page.keyboard.press("Control+z");
+    expect(await knotValues(page)).toEqual(start);
+  });
+
   test("presets: clamped repeats the end knots (multiplicity shown), uniform restores them", async ({ page }) => {
     await open(page);
     await loadPreset(page, "fig11-bspline-d4");

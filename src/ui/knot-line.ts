@@ -26,7 +26,8 @@ export class KnotLine {
   readonly #presets: HTMLElement;
   #buttons: HTMLButtonElement[] = [];
   #range: [number, number] = [0, 1];
-  #drag: { k: number; id: number; key: string } | null = null;
+  /** A knot being dragged; `x` and `v` are where the pointer went down and the knot's value then. */
+  #drag: { k: number; id: number; key: string; x: number; v: number | undefined } | null = null;
   #last: { c: CurveState | null; editable: boolean } = { c: null, editable: false };
   #seq = 0;
 
@@ -159,7 +160,9 @@ export class KnotLine {
     e.preventDefault();
     b.focus();
     b.setPointerCapture(e.pointerId);
-    this.#drag = { k: Number(b.dataset.k), id: e.pointerId, key: `knot:${++this.#seq}` };
+    const k = Number(b.dataset.k);
+    const c = this.#app.store.scene.curves[this.#app.store.scene.selected];
+    this.#drag = { k, id: e.pointerId, key: `knot:${++this.#seq}`, x: e.clientX, v: c ? bsplineKnots(c)[k] : undefined };
   }
 
   #knotMove(e: PointerEvent): void {
@@ -168,7 +171,9 @@ export class KnotLine {
     const store = this.#app.store;
     // Knots land on multiples of 0.05 (hold Alt for any value), so the matrices keep short fractions.
     const t = this.#t(e.clientX);
-    const v = e.altKey ? Number(t.toPrecision(6)) : Math.round(t * 20) / 20;
+    // Back at the pixel it was grabbed on, the knot has its own value again (a value off the
+    // 0.05 grid included), so that the drag leaves no undo step.
+    const v = e.clientX === this.#drag.x && this.#drag.v !== undefined ? this.#drag.v : e.altKey ? Number(t.toPrecision(6)) : Math.round(t * 20) / 20;
     store.commit(setKnot(store.scene, store.scene.selected, this.#drag.k, v), { key: this.#drag.key });
   }
 
