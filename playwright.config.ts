@@ -26,6 +26,7 @@ export default defineConfig({
     command: `npx vite --port ${PORT} --strictPort --host 127.0.0.1`,
     url: `http://127.0.0.1:${PORT}/`,
     reuseExistingServer: false,
+    env: { CURVELAB_VITE_CACHE: `node_modules/.vite-e2e-${PORT}` },
     timeout: 60_000,
   },
 });

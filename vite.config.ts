@@ -79,6 +79,9 @@ function docsSite(): Plugin {
 export default defineConfig({
   // Relative asset paths, so the built site works from any folder of any static host.
   base: "./",
+  // The end-to-end tests start their own server with its own cache (and so its own Vite
+  // process lock), so that they run while `npm run dev` is open.
+  ...(process.env.CURVELAB_VITE_CACHE ? { cacheDir: process.env.CURVELAB_VITE_CACHE } : {}),
   plugins: [elementScript(), docsSite()],
   build: {
     outDir: "dist/site",
