@@ -11,10 +11,11 @@
  * and redo as far as it goes gives back the curves of the end.
  *
  * The walk depends only on its seed. A failure prints the seed and the actions taken; set
- * MONKEY_SEED (and MONKEY_STEPS) to replay one walk on its own, or a list "1,2,3" for other walks.
+ * MONKEY_SEED (and MONKEY_STEPS) to replay one walk on its own, or a list "1,2,3" for other walks;
+ * MONKEY_LOG prints the actions of walks that pass too.
  */
 import { expect, test, type Page } from "@playwright/test";
-import { decodeState, type Scene } from "../src/state/index.js";
+import { PRESETS, decodeState, type Scene } from "../src/state/index.js";
 import { HISTORY_LIMIT } from "../src/state/history.js";
 import { loadPreset, open, points, settle, watchErrors } from "./helpers.js";
 
@@ -49,16 +50,11 @@ function rng(seed: number): Rng {
 
 /** The app writes the link this long after the last change (SYNC_DELAY_MS in src/ui/app.ts). */
 const LINK_DELAY_MS = 300;
-const PRESET_IDS = [
-  "fig1-pieces", "fig2-continuity", "fig3-locality", "fig4-hermite", "fig5-cardinal-segment", "fig6-tensions",
-  "fig7-de-casteljau", "fig8-bspline-d2", "three-of-four", "ex35-1-line", "ex35-2-quadratic", "ex35-3-cubic",
-  "ex35-4-quintic", "ex64-1-bezier", "ex64-1-as-printed", "ex64-2-de-casteljau", "ex64-3-cox-de-boor", "arc-length",
-  "locality", "natural-chain", "tcb", "bspline-ends", "catmull-rom-alpha", "curvature",
-];
+const PRESET_IDS = PRESETS.map((p) => p.id);
 const POINT_KEYS = ["ArrowLeft", "ArrowRight", "ArrowUp", "ArrowDown", "Shift+ArrowLeft", "Shift+ArrowRight", "Shift+ArrowUp", "Shift+ArrowDown", "Delete", "+"];
 const RANGE_KEYS = ["ArrowLeft", "ArrowRight", "ArrowUp", "ArrowDown", "PageUp", "PageDown", "Home", "End"];
 
-/** Steps of the walk at most kept in the history: the walk stops adding edits before the limit. */
+/** Edits a walk makes at most, so that its whole history fits in the undo limit (HISTORY_LIMIT). */
 const EDIT_BUDGET = 170;
 
 interface HandleBox {
@@ -477,7 +473,6 @@ async function walk(page: Page, seed: number, steps: number): Promise<void> {
     let taken = 0;
     while (taken < steps) {
       const a = choose(r, w);
-      const t0 = Date.now();
       const did = await a.run(page, r, w);
       if (did === null) {
         w.log.push(`(skip ${a.name})`);
@@ -488,7 +483,6 @@ async function walk(page: Page, seed: number, steps: number): Promise<void> {
       await ready(page);
       expect(errors, `errors after: ${did}`).toEqual([]);
       if (taken % 10 === 0) await linkScene(page, (s) => linkMatchesScreen(page, s));
-      if (process.env.MONKEY_LOG) w.log[w.log.length - 1] += ` [${Date.now() - t0} ms]`;
     }
     // A walk that ended on an undo leaves steps to redo: the end is the scene past them.
     const left = await undoAll(page, "Redo");
