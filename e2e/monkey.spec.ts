@@ -315,7 +315,8 @@ const toggleShow: Action = async (page, r, w) => {
   if (!n) return null;
   const b = boxes.nth(r.int(n));
   const label = await b.evaluate((el) => (el as HTMLInputElement).labels?.[0]?.textContent ?? (el as HTMLInputElement).id);
-  // The curve's own "Visible" box is an edit; the Show boxes are display settings.
+  // The curve's own "Show curve" box is an edit, the Show group's boxes are display settings;
+  // both count towards the bound.
   await b.click();
   w.edits++;
   return `toggle "${label}"`;
