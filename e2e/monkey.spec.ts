@@ -17,19 +17,8 @@
 import { expect, test, type Page } from "@playwright/test";
 import { PRESETS, decodeState, type Scene } from "../src/state/index.js";
 import { HISTORY_LIMIT } from "../src/state/history.js";
+import { rng as mulberry32 } from "../bench/data.js";
 import { loadPreset, open, points, settle, watchErrors } from "./helpers.js";
-
-/** mulberry32: a small 32-bit generator, the same sequence for the same seed everywhere. */
-function mulberry32(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 interface Rng {
   next(): number;
