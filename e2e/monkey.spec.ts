@@ -14,7 +14,7 @@
  * MONKEY_SEED (and MONKEY_STEPS) to replay one walk on its own, or a list "1,2,3" for other walks;
  * MONKEY_LOG prints the actions of walks that pass too.
  */
-import { expect, test, type Page } from "@playwright/test";
+import { expect, test, type Locator, type Page } from "@playwright/test";
 import { PRESETS, decodeState, type Scene } from "../src/state/index.js";
 import { HISTORY_LIMIT } from "../src/state/history.js";
 import { rng as mulberry32 } from "../bench/data.js";
@@ -224,6 +224,29 @@ const clickCanvas: Action = async (page, r, w) => {
   return `click ${what} at (${at.x}, ${at.y})`;
 };
 
+/** Presses 1 to `most` keys drawn from `from`, each an edit; returns them. */
+async function pressSome(page: Page, r: Rng, w: Walk, from: readonly string[], most: number): Promise<string[]> {
+  const keys: string[] = [];
+  const count = 1 + r.int(most);
+  for (let k = 0; k < count; k++) {
+    const key = r.pick(from);
+    keys.push(key);
+    await page.keyboard.press(key);
+    w.edits++;
+  }
+  return keys;
+}
+
+/** Chooses one of a select's enabled options (an edit); null when it has none. */
+async function chooseOption(sel: Locator, r: Rng, w: Walk): Promise<string | null> {
+  const values = await sel.locator("option").evaluateAll((os) => os.filter((o) => !(o as HTMLOptionElement).disabled).map((o) => (o as HTMLOptionElement).value));
+  if (!values.length) return null;
+  const v = r.pick(values);
+  await sel.selectOption(v);
+  w.edits++;
+  return v;
+}
+
 const pointKeys: Action = async (page, r, w) => {
   const buttons = page.locator(".cl-view-main button.cl-pt-point, .cl-view-main button.cl-pt-vector");
   const n = await buttons.count();
@@ -232,26 +255,15 @@ const pointKeys: Action = async (page, r, w) => {
   const b = buttons.nth(i);
   const name = (await b.getAttribute("aria-label")) ?? `#${i}`;
   await b.focus();
-  const keys: string[] = [];
-  const count = 1 + r.int(2);
-  for (let k = 0; k < count; k++) {
-    const key = r.pick(POINT_KEYS);
-    keys.push(key);
-    await page.keyboard.press(key);
-    w.edits++;
-  }
+  const keys = await pressSome(page, r, w, POINT_KEYS, 2);
   return `keys ${keys.join(" ")} on ${name}`;
 };
 
 const curveType: Action = async (page, r, w) => {
   const sel = page.getByLabel("Curve type");
   if (!(await sel.isVisible()) || !(await sel.isEnabled())) return null;
-  const values = await sel.locator("option").evaluateAll((os) => os.filter((o) => !(o as HTMLOptionElement).disabled).map((o) => (o as HTMLOptionElement).value));
-  if (!values.length) return null;
-  const v = r.pick(values);
-  await sel.selectOption(v);
-  w.edits++;
-  return `curve type ${v}`;
+  const v = await chooseOption(sel, r, w);
+  return v === null ? null : `curve type ${v}`;
 };
 
 const otherSelect: Action = async (page, r, w) => {
@@ -261,12 +273,8 @@ const otherSelect: Action = async (page, r, w) => {
   if (!n) return null;
   const s = sels.nth(r.int(n));
   const label = await s.evaluate((el) => (el as HTMLSelectElement).labels?.[0]?.textContent ?? (el as HTMLSelectElement).name);
-  const values = await s.locator("option").evaluateAll((os) => os.filter((o) => !(o as HTMLOptionElement).disabled).map((o) => (o as HTMLOptionElement).value));
-  if (!values.length) return null;
-  const v = r.pick(values);
-  await s.selectOption(v);
-  w.edits++;
-  return `select "${label}" = ${JSON.stringify(v)}`;
+  const v = await chooseOption(s, r, w);
+  return v === null ? null : `select "${label}" = ${JSON.stringify(v)}`;
 };
 
 const rangeInput: Action = async (page, r, w) => {
@@ -287,14 +295,7 @@ const rangeInput: Action = async (page, r, w) => {
     return `range "${info.label}" fill ${text}`;
   }
   await el.focus();
-  const keys: string[] = [];
-  const count = 1 + r.int(3);
-  for (let k = 0; k < count; k++) {
-    const key = r.pick(RANGE_KEYS);
-    keys.push(key);
-    await page.keyboard.press(key);
-    w.edits++;
-  }
+  const keys = await pressSome(page, r, w, RANGE_KEYS, 3);
   return `range "${info.label}" keys ${keys.join(" ")}`;
 };
 

@@ -573,27 +573,21 @@ function setup(s: Scene): { model: Model; real: Real } {
   return { model: { states: [s], whole: [], cursor: 0, dropped: 0 }, real: { h: createHistory(s), store: new Store(s) } };
 }
 
-/** Undoes everything, checking each restored scene against the model, and that one more undo changes nothing. */
-function undoAll(m: Model, r: Real): void {
-  while (m.cursor > 0) {
-    r.h = undo(r.h);
-    r.store.undo();
-    modelUndo(m);
+/**
+ * Undoes (or redoes) everything, checking each restored scene against the model, and that one
+ * more step that way changes nothing.
+ */
+function travel(m: Model, r: Real, way: "undo" | "redo"): void {
+  const back = way === "undo";
+  const step = back ? undo : redo;
+  while (back ? m.cursor > 0 : m.cursor < m.states.length - 1) {
+    r.h = step(r.h);
+    r.store[way]();
+    (back ? modelUndo : modelRedo)(m);
     verify(m, r);
   }
   const h = r.h;
-  expect(undo(h)).toBe(h);
-}
-
-function redoAll(m: Model, r: Real): void {
-  while (m.cursor < m.states.length - 1) {
-    r.h = redo(r.h);
-    r.store.redo();
-    modelRedo(m);
-    verify(m, r);
-  }
-  const h = r.h;
-  expect(redo(h)).toBe(h);
+  expect(step(h)).toBe(h);
 }
 
 const stats = { edits: { sequences: 0, commands: 0 }, display: { sequences: 0, commands: 0 }, long: { sequences: 0, commands: 0 } };
@@ -612,9 +606,9 @@ describe("model-based test of the scene state and its undo history", () => {
         expect(model.states.length).toBeLessThanOrEqual(41);
         // The end state: the last scene edited, with any undone steps still to redo.
         const end = model.states[model.states.length - 1]!;
-        undoAll(model, real);
+        travel(model, real, "undo");
         expect(real.h.present).toEqual(s0);
-        redoAll(model, real);
+        travel(model, real, "redo");
         expect(real.h.present).toEqual(end);
       }),
       { seed: seed(0), numRuns: 1000 },
@@ -629,11 +623,11 @@ describe("model-based test of the scene state and its undo history", () => {
         stats.display.sequences++;
         stats.display.commands += [...cmds].length;
         const end = model.states[model.states.length - 1]!;
-        undoAll(model, real);
+        travel(model, real, "undo");
         // Display fields stay as they are now unless a preset's undo restored them; every edit is undone.
         const strip = (s: Scene) => ({ ...s, view: null, t: null, show: null, panels: null, powerOrder: null, compare: null });
         expect(strip(real.h.present)).toEqual(strip(model.states[0]!));
-        redoAll(model, real);
+        travel(model, real, "redo");
         expect(strip(real.h.present)).toEqual(strip(end));
       }),
       { seed: seed(1), numRuns: 300 },
@@ -667,12 +661,12 @@ describe("model-based test of the scene state and its undo history", () => {
       const oldest = model.states[0]!;
       const steps = model.cursor;
       expect(steps).toBeLessThanOrEqual(HISTORY_LIMIT);
-      undoAll(model, real);
+      travel(model, real, "undo");
       expect(real.h.present).toEqual(oldest);
       // Pressing undo again and again changes nothing.
       for (let i = 0; i < 5; i++) expect(() => (real.h = undo(real.h))).not.toThrow();
       expect(real.h.present).toEqual(oldest);
-      redoAll(model, real);
+      travel(model, real, "redo");
       expect(real.h.past.length).toBe(model.states.length - 1);
     }
     // Most sequences went past the limit (the others undid enough to stay below it).
