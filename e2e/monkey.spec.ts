@@ -224,6 +224,12 @@ const clickCanvas: Action = async (page, r, w) => {
   return `click ${what} at (${at.x}, ${at.y})`;
 };
 
+/** One of the elements a locator finds, drawn at random; null when it finds none. */
+async function anyOf(loc: Locator, r: Rng): Promise<Locator | null> {
+  const n = await loc.count();
+  return n ? loc.nth(r.int(n)) : null;
+}
+
 /** Presses 1 to `most` keys drawn from `from`, each an edit; returns them. */
 async function pressSome(page: Page, r: Rng, w: Walk, from: readonly string[], most: number): Promise<string[]> {
   const keys: string[] = [];
@@ -269,9 +275,8 @@ const curveType: Action = async (page, r, w) => {
 const otherSelect: Action = async (page, r, w) => {
   // The family's own choices (ends, spacing, …) and Compare with.
   const sels = page.locator(".cl-app select:visible:enabled");
-  const n = await sels.count();
-  if (!n) return null;
-  const s = sels.nth(r.int(n));
+  const s = await anyOf(sels, r);
+  if (!s) return null;
   const label = await s.evaluate((el) => (el as HTMLSelectElement).labels?.[0]?.textContent ?? (el as HTMLSelectElement).name);
   const v = await chooseOption(s, r, w);
   return v === null ? null : `select "${label}" = ${JSON.stringify(v)}`;
@@ -279,9 +284,8 @@ const otherSelect: Action = async (page, r, w) => {
 
 const rangeInput: Action = async (page, r, w) => {
   const ranges = page.locator(".cl-app input[type=range]:visible:enabled");
-  const n = await ranges.count();
-  if (!n) return null;
-  const el = ranges.nth(r.int(n));
+  const el = await anyOf(ranges, r);
+  if (!el) return null;
   const info = await el.evaluate((e) => {
     const i = e as HTMLInputElement;
     return { label: i.labels?.[0]?.textContent ?? i.id, min: Number(i.min || 0), max: Number(i.max || 100), step: i.step === "any" ? 0 : Number(i.step || 1) };
@@ -301,9 +305,8 @@ const rangeInput: Action = async (page, r, w) => {
 
 const toggleShow: Action = async (page, r, w) => {
   const boxes = page.locator(".cl-app input[type=checkbox]:visible:enabled");
-  const n = await boxes.count();
-  if (!n) return null;
-  const b = boxes.nth(r.int(n));
+  const b = await anyOf(boxes, r);
+  if (!b) return null;
   const label = await b.evaluate((el) => (el as HTMLInputElement).labels?.[0]?.textContent ?? (el as HTMLInputElement).id);
   // The curve's own "Show curve" box is an edit, the Show group's boxes are display settings;
   // both count towards the bound.
